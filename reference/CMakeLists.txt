@@ -24,8 +24,8 @@ target_link_libraries(shadowbench_reference
 # contraction on either side (with -march=native, say) would break the bit-identity its test checks.
 # -fno-trapping-math lets the packet loops' selects be computed branch-free (no result changes: FP
 # exceptions are never read here).
-set_source_files_properties(src/shadow_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
-set_source_files_properties(src/packet_sampling.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fno-trapping-math")
+set(SHADOWBENCH_PACKET_OPTIONS -fno-math-errno -ffp-contract=off -fno-trapping-math)
+set_source_files_properties(src/shadow_pass.cpp src/packet_sampling.cpp PROPERTIES COMPILE_OPTIONS "${SHADOWBENCH_PACKET_OPTIONS}")
 
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -82,7 +82,7 @@ struct Fixture {
     for (size_t i = 0; i < g.coverage.size(); ++i) {
       if (g.coverage[i] == 0.0f || shared::lightReaches(light, g.position[i], g.normal[i]) == 0u) continue;
       const glm::vec3 o = offsetOrigin(g.position[i], g.normal[i]);
-      const glm::uvec2 rotation = sampleRotation(static_cast<uint32_t>(i), 0);
+      const glm::uvec2 rotation = sampleRotation(static_cast<uint32_t>(i), 0, kSamples).rotation;
       for (uint32_t first = 0; first < kSamples; first += 16) {
         RTCRay16& r = packets.emplace_back();
         std::array<int, 16>& v = valid.emplace_back();

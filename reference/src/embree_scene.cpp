@@ -53,6 +53,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, FrameGeometry frame) : mFrame(std::
     GeometryData& data = mGeometry[i];
     data.mesh = &mesh;
     data.kind = material.kind;
+    mHasTranslucent = mHasTranslucent || (material.kind == MaterialKind::Translucent && mesh.triangleCount() > 0);
     data.alphaCutoff = material.alphaCutoff;
     data.alphaFactor = material.baseColorFactor.a;
     if (material.baseColorTexture >= 0) data.texture = &scene.textures.at(static_cast<size_t>(material.baseColorTexture));

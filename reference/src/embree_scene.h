@@ -35,6 +35,8 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   RTCScene handle() const { return mTop; }
+  // Whether any ray can pass through a partial layer: elsewhere an unblocked shadow ray has V = 1.
+  bool hasTranslucent() const { return mHasTranslucent; }
   WorldTriangle triangle(uint32_t instance, uint32_t primitive) const;
   // The geometric normal of the triangle in world space (normal matrix of the instance), unit length.
   glm::vec3 geometricNormal(uint32_t instance, uint32_t primitive) const;
@@ -45,6 +47,7 @@ class EmbreeScene {
   std::vector<RTCScene> mBlas;          // per mesh; null for a mesh with no triangles
   std::vector<glm::mat3> mNormalFromObject;  // per instance
   RTCScene mTop = nullptr;
+  bool mHasTranslucent = false;
 };
 
 }  // namespace sb::reference

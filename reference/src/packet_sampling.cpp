@@ -1,5 +1,8 @@
 #include "packet_sampling.h"
 
+#include "packet_lanes.h"
+#include "sample_set.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -33,19 +36,12 @@ inline ConeLane coneLane(const glm::mat3& basis, float oneMinusCosMax, float ux,
           basis[0][2] * vx + basis[1][2] * vy + basis[2][2] * vz};
 }
 
-void phases(const float* uy, float* sinPhi, float* cosPhi) {
-  float phi[kPacketLanes];
-  // sampleCone's `2.0f * kPi * u.y`: the constant folds first, as it does there.
-  for (uint32_t i = 0; i < kPacketLanes; ++i) phi[i] = (2.0f * shared::kPi) * uy[i];
-  sincosf16(phi, sinPhi, cosPhi);
-}
-
 }  // namespace
 
 // An AVX2 clone beside the baseline one, picked when the process starts: AVX2 lanes do the double
 // arithmetic four at a time. The same operations either way (no fused multiply-adds: CMakeLists.txt),
 // so the same bits.
-__attribute__((target_clones("avx2", "default"))) void sincosf16(const float* angle, float* sine, float* cosine) {
+SB_CLONES void sincosf16(const float* angle, float* sine, float* cosine) {
   for (uint32_t i = 0; i < kPacketLanes; ++i) {
     const float y = angle[i];
     // glibc compares the top 12 bits of |y|: below pi/4 no reduction, below 2^-12 sin = y, cos = 1.
@@ -71,51 +67,52 @@ __attribute__((target_clones("avx2", "default"))) void sincosf16(const float* an
   }
 }
 
-__attribute__((target_clones("avx2", "default"))) void sampleLight16(const shared::ShadowLight& L, glm::vec3 p, glm::vec3 n,
-                                                                   const float* ux, const float* uy, uint32_t lanes,
-                                                                   PacketRays& out) {
-  if (L.type == shared::kLightRect) {
-    for (uint32_t i = 0; i < lanes; ++i) {
-      const shared::ShadowRay r = shared::sampleLight(L, p, n, glm::vec2(ux[i], uy[i]));
-      out.dirX[i] = r.direction.x, out.dirY[i] = r.direction.y, out.dirZ[i] = r.direction.z, out.tMax[i] = r.tMax;
-    }
-    return;
-  }
-  float sinPhi[kPacketLanes], cosPhi[kPacketLanes];
-  if (L.type == shared::kLightDirectional) {
-    phases(uy, sinPhi, cosPhi);
-    const glm::mat3 basis = shared::basisAround(-L.direction);
-    for (uint32_t i = 0; i < kPacketLanes; ++i) {
-      const ConeLane d = coneLane(basis, L.oneMinusCosHalfAngle, ux[i], sinPhi[i], cosPhi[i]);
-      out.dirX[i] = d.x, out.dirY[i] = d.y, out.dirZ[i] = d.z, out.tMax[i] = shared::kRayInfinity;
-    }
-  } else {
-    // Spot and point: the sphere seen from p, as in shared::sampleLight.
-    const glm::vec3 d = L.position - p;
-    const float dist = glm::length(d);
-    const glm::vec3 axis = d / dist;
-    if (L.radius <= 0.0f || dist <= L.radius) {
-      for (uint32_t i = 0; i < kPacketLanes; ++i) {
-        out.dirX[i] = axis.x, out.dirY[i] = axis.y, out.dirZ[i] = axis.z, out.tMax[i] = L.radius <= 0.0f ? dist : 0.0f;
+SampleTable::SampleTable(uint32_t samples, uint32_t lightIndex, const shared::ShadowLight& light)
+    : mSamples(samples),
+      mStride((samples + kPacketLanes - 1) / kPacketLanes * kPacketLanes),
+      mDirections(light.type == shared::kLightDirectional) {
+  const uint32_t classes = rotationClasses(samples);
+  const size_t size = static_cast<size_t>(classes) * mStride;
+  mUx.assign(size, 0.0f), mUy.assign(size, 0.0f), mSin.assign(size, 0.0f), mCos.assign(size, 1.0f);
+  if (mDirections) mDirX.assign(size, 0.0f), mDirY.assign(size, 0.0f), mDirZ.assign(size, 1.0f);
+  const glm::mat3 basis = shared::basisAround(-light.direction);
+  for (uint32_t c = 0; c < classes; ++c) {
+    const glm::uvec2 rotation = classRotation(c, lightIndex);
+    for (uint32_t first = 0; first < samples; first += kPacketLanes) {
+      const size_t at = static_cast<size_t>(c) * mStride + first;
+      const uint32_t lanes = std::min(kPacketLanes, samples - first);
+      float phi[kPacketLanes] = {};
+      for (uint32_t i = 0; i < lanes; ++i) {
+        const glm::vec2 u = stratifiedSample(first + i, rotation);
+        mUx[at + i] = u.x, mUy[at + i] = u.y;
+        // sampleCone's `2.0f * kPi * u.y`: the constant folds first, as it does there.
+        phi[i] = (2.0f * shared::kPi) * u.y;
       }
-    } else {
-      const float sinMax2 = (L.radius * L.radius) / (dist * dist);
-      const float omc = sinMax2 / (1.0f + std::sqrt(std::max(0.0f, 1.0f - sinMax2)));
-      const float r2 = L.radius * L.radius, dist2 = dist * dist;
-      phases(uy, sinPhi, cosPhi);
-      const glm::mat3 basis = shared::basisAround(axis);
-      for (uint32_t i = 0; i < kPacketLanes; ++i) {
-        const ConeLane c = coneLane(basis, omc, ux[i], sinPhi[i], cosPhi[i]);
-        const float cosT = c.x * axis.x + c.y * axis.y + c.z * axis.z;
-        const float h = r2 - dist2 * (1.0f - cosT * cosT);
-        out.dirX[i] = c.x, out.dirY[i] = c.y, out.dirZ[i] = c.z, out.tMax[i] = dist * cosT - std::sqrt(std::max(0.0f, h));
+      float s[kPacketLanes], co[kPacketLanes];
+      sincosf16(phi, s, co);
+      for (uint32_t i = 0; i < lanes; ++i) {
+        mSin[at + i] = s[i], mCos[at + i] = co[i];
+        if (!mDirections) continue;
+        const ConeLane d = coneLane(basis, light.oneMinusCosHalfAngle, mUx[at + i], s[i], co[i]);
+        mDirX[at + i] = d.x, mDirY[at + i] = d.y, mDirZ[at + i] = d.z;
       }
     }
   }
-  // Below p's horizon: blocked without tracing.
-  for (uint32_t i = 0; i < kPacketLanes; ++i) {
-    out.tMax[i] = out.dirX[i] * n.x + out.dirY[i] * n.y + out.dirZ[i] * n.z <= 0.0f ? -1.0f : out.tMax[i];
-  }
+}
+
+SampleRow SampleTable::row(uint32_t rotationClass) const {
+  const size_t at = static_cast<size_t>(rotationClass) * mStride;
+  if (!mDirections) return {&mUx[at], &mUy[at], &mSin[at], &mCos[at], nullptr, nullptr, nullptr};
+  return {&mUx[at], &mUy[at], &mSin[at], &mCos[at], &mDirX[at], &mDirY[at], &mDirZ[at]};
+}
+
+SB_CLONES PacketRays sampleLight16(const shared::ShadowLight& L, glm::vec3 p,
+                                                                         glm::vec3 n, const SampleRow& row,
+                                                                         uint32_t first) {
+  PacketRays r;
+  sampleLight8(L, p, n, row, first, 0, r);
+  sampleLight8(L, p, n, row, first + kHalf, kHalf, r);
+  return r;
 }
 
 }  // namespace sb::reference

@@ -1,15 +1,15 @@
 #pragma once
 // The random pairs of a pixel's light samples: the first two dimensions of the Sobol sequence, a
 // (0, 2)-sequence (every power-of-two prefix is stratified in every elementary interval), shifted
-// per pixel and light by a Cranley-Patterson rotation drawn from the shared PCG hash. The shift is
-// added in 32-bit fixed point (a toroidal shift mod 1), then shared::unitFloat keeps 24 bits, so the
-// pairs are in [0, 1) exactly as the renderer's randomSquare gives them to shared::sampleLight.
+// per pixel and light by a Cranley-Patterson rotation from a small set drawn with the shared PCG
+// hash (sampleRotation). The shift is added in 32-bit fixed point (a toroidal shift mod 1), then
+// shared::unitFloat keeps 24 bits, so the pairs are in [0, 1) exactly as the renderer's randomSquare
+// gives them to shared::sampleLight.
 #include "shared/sampling.h"
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
-#include <vector>
 
 namespace sb::reference {
 
@@ -30,12 +30,34 @@ inline uint32_t sobolSecond(uint32_t index) {
   return r;
 }
 
-// Depends on the pixel and the light, so neither neighbours nor lights share an error; not on the
-// frame, so a still view gives the same reference every frame (DESIGN.md: the reference's own
-// temporal variation is zero for a still view).
-inline glm::uvec2 sampleRotation(uint32_t pixelIndex, uint32_t light) {
-  uint32_t a = shared::pcgHash(pixelIndex ^ shared::pcgHash(light + 0x9E3779B9u));
+// How many rotations a pass draws from (below): a power of two, fewer for long sample sets, so the
+// pass's table of samples (packet_sampling.h: about 28 bytes a sample) stays near 3.5 MiB.
+inline uint32_t rotationClasses(uint32_t samples) {
+  uint32_t k = 1024;
+  while (k > 16 && static_cast<uint64_t>(k) * samples > (1u << 17)) k >>= 1;
+  return k;
+}
+
+// The Cranley-Patterson rotation of class c: one of rotationClasses(N) per light, so every sample a
+// pass can take is worked out once a pass (SampleTable) instead of once a ray.
+inline glm::uvec2 classRotation(uint32_t rotationClass, uint32_t light) {
+  const uint32_t a = shared::pcgHash(rotationClass ^ shared::pcgHash(light + 0x9E3779B9u));
   return {a, shared::pcgHash(a)};
+}
+
+struct PixelRotation {
+  glm::uvec2 rotation;     // added to the Sobol points
+  uint32_t rotationClass;  // the SampleTable row it belongs to
+};
+
+// Depends on the pixel and the light, so neither neighbours nor lights share an error (two pixels
+// share a rotation with odds 1 in rotationClasses(N), and even then their points and so their rays
+// differ); not on the frame, so a still view gives the same reference every frame (DESIGN.md: the
+// reference's own temporal variation is zero for a still view).
+inline PixelRotation sampleRotation(uint32_t pixelIndex, uint32_t light, uint32_t samples) {
+  const uint32_t h = shared::pcgHash(pixelIndex ^ shared::pcgHash(light + 0x7F4A7C15u));
+  const uint32_t c = h & (rotationClasses(samples) - 1u);
+  return {classRotation(c, light), c};
 }
 
 inline glm::uvec2 sobolPoint(uint32_t index) { return {reverseBits(index), sobolSecond(index)}; }
@@ -45,12 +67,5 @@ inline glm::vec2 rotatedSample(glm::uvec2 point, glm::uvec2 rotation) {
 }
 
 inline glm::vec2 stratifiedSample(uint32_t index, glm::uvec2 rotation) { return rotatedSample(sobolPoint(index), rotation); }
-
-// The unrotated points of a pass, worked out once: every pixel uses the same ones.
-inline std::vector<glm::uvec2> sobolPoints(uint32_t count) {
-  std::vector<glm::uvec2> points(count);
-  for (uint32_t i = 0; i < count; ++i) points[i] = sobolPoint(i);
-  return points;
-}
 
 }  // namespace sb::reference

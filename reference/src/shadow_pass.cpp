@@ -1,7 +1,7 @@
 #include "shadow_pass.h"
 
 #include "filters.h"
-#include "packet_sampling.h"
+#include "packet_lanes.h"
 #include "sample_set.h"
 
 #include "shared/ray_origin.h"
@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <cstdlib>
 
 namespace sb::reference {
 
@@ -30,8 +31,10 @@ struct ShadedPoint {
   glm::vec3 p, n;
   glm::vec3 origin;  // where the rays start
   glm::vec3 from;    // the point sampleLight is given (the renderer samples from p, not its origin)
-  glm::uvec2 rotation;
+  PixelRotation rotation;
 };
+
+uint32_t sampleCount(const ShadowSettings& s) { return std::max(1u, s.samples); }
 
 // The shaded point of pixel i, or false where V = 0 by rule (background, or the light cannot reach).
 bool shadedPoint(const GBuffer& g, size_t i, const shared::ShadowLight& light, const ShadowSettings& s, ShadedPoint& out) {
@@ -46,7 +49,7 @@ bool shadedPoint(const GBuffer& g, size_t i, const shared::ShadowLight& light, c
     out.origin = offsetOrigin(out.p, out.n);
     out.from = out.origin;
   }
-  out.rotation = sampleRotation(static_cast<uint32_t>(i), s.light);
+  out.rotation = sampleRotation(static_cast<uint32_t>(i), s.light, sampleCount(s));
   return true;
 }
 
@@ -69,31 +72,74 @@ void setOrigin(RTCRay16& ray, glm::vec3 origin) {
   }
 }
 
-// Sets the lanes to samples first .. first + 15 (those below the end of `points`); lanes whose sample
-// is blocked by rule (below the horizon) or past the end are invalid. Returns the lanes used.
-uint32_t fillSamples(RTCRay16& ray, int* valid, const ShadedPoint& sp, const shared::ShadowLight& light,
-                     const std::vector<glm::uvec2>& points, uint32_t first) {
-  static_assert(kPacket == kPacketLanes);
-  const uint32_t lanes = std::min(kPacket, static_cast<uint32_t>(points.size()) - first);
-  float ux[kPacket] = {}, uy[kPacket] = {};
-  for (uint32_t lane = 0; lane < lanes; ++lane) {
-    const glm::vec2 u = rotatedSample(points[first + lane], sp.rotation);
-    ux[lane] = u.x;
-    uy[lane] = u.y;
+struct PixelEstimate {
+  double mean, variance;
+};
+
+// One pixel's samples, 16 to a packet, in vector values (packet_sampling.h; an AVX2 clone beside the
+// baseline one, picked when the process starts). Each lane keeps its own sums and the lanes are added
+// in a fixed order. Without translucent geometry every traced sample is 0 or 1, so the sums are counts.
+SB_CLONES PixelEstimate pixelVisibility(
+    RTCScene scene, bool translucent, QueryContext& context, ShadowRayState* states, RTCRay16& ray,
+    const ShadedPoint& sp, const shared::ShadowLight& light, const SampleTable& table) {
+  static_assert(kPacket == 2 * kHalf);
+  constexpr Int8 kLane = {0, 1, 2, 3, 4, 5, 6, 7};
+  const Float8 kNegativeInfinity = Float8{} - std::numeric_limits<float>::infinity();
+  alignas(64) int valid[kPacket];
+  Int8 open = {};  // per lane of a half, counting down: true is -1
+  double sum[kPacket] = {}, sumSquares[kPacket] = {};
+  setOrigin(ray, sp.origin);
+  const SampleRow row = table.row(sp.rotation.rotationClass);
+  const uint32_t samples = table.samples();
+  for (uint32_t first = 0; first < samples; first += kPacket) {
+    // shared::sampleLight sixteen at a time, to the bit (packet_sampling.h).
+    PacketRays r;
+    sampleLight8(light, sp.from, sp.n, row, first, 0, r);
+    sampleLight8(light, sp.from, sp.n, row, first + kHalf, kHalf, r);
+    Int8 used[2];
+    for (uint32_t h = 0; h < 2; ++h) {
+      const uint32_t at = h * kHalf;
+      // Below the horizon or past the end: blocked without tracing.
+      used[h] = (kLane + static_cast<int32_t>(first + at) < static_cast<int32_t>(samples)) & (load8(r.tMax + at) >= 0.0f);
+      store8(valid + at, used[h]);
+      store8(ray.dir_x + at, used[h] ? load8(r.dirX + at) : Float8{});
+      store8(ray.dir_y + at, used[h] ? load8(r.dirY + at) : Float8{} + 1.0f);
+      store8(ray.dir_z + at, used[h] ? load8(r.dirZ + at) : Float8{});
+      store8(ray.tfar + at, used[h] ? load8(r.tMax + at) : Float8{} - 1.0f);
+    }
+    if (translucent) {
+      for (uint32_t lane = 0; lane < kPacket; ++lane) {
+        states[lane].visibility = 1.0f;
+        states[lane].layerCount = 0;  // the layers past the count are never read
+      }
+    }
+    rtcOccluded16(valid, scene, &context.rtc, &ray);
+    for (uint32_t h = 0; h < 2; ++h) {
+      // Embree sets tfar to -inf for an occluded ray; a translucent layer left its share in v.
+      const Int8 unblocked = used[h] & (load8(ray.tfar + h * kHalf) != kNegativeInfinity);
+      if (!translucent) {
+        open += unblocked;
+        continue;
+      }
+      for (uint32_t i = 0; i < kHalf; ++i) {
+        const uint32_t lane = h * kHalf + i;
+        const double d = unblocked[i] ? static_cast<double>(states[lane].visibility) : 0.0;
+        sum[lane] += d;
+        sumSquares[lane] += d * d;
+      }
+    }
   }
-  PacketRays r;
-  // shared::sampleLight sixteen at a time, to the bit (packet_sampling.h).
-  sampleLight16(light, sp.from, sp.n, ux, uy, lanes, r);
-  for (uint32_t lane = 0; lane < kPacket; ++lane) {
-    // Below the horizon or past the end: blocked without tracing.
-    const bool used = lane < lanes && r.tMax[lane] >= 0.0f;
-    valid[lane] = used ? -1 : 0;
-    ray.dir_x[lane] = used ? r.dirX[lane] : 0.0f;
-    ray.dir_y[lane] = used ? r.dirY[lane] : 1.0f;
-    ray.dir_z[lane] = used ? r.dirZ[lane] : 0.0f;
-    ray.tfar[lane] = used ? r.tMax[lane] : -1.0f;
+  double total = 0.0, totalSquares = 0.0;
+  if (translucent) {
+    for (uint32_t lane = 0; lane < kPacket; ++lane) total += sum[lane], totalSquares += sumSquares[lane];
+  } else {
+    int32_t count = 0;
+    for (uint32_t i = 0; i < kHalf; ++i) count -= open[i];
+    total = totalSquares = count;
   }
-  return lanes;
+  const double n = samples;
+  const double mean = total / n;
+  return {mean, n > 1 ? std::max(0.0, (totalSquares - total * mean) / (n - 1)) : 0.0};
 }
 
 }  // namespace
@@ -107,42 +153,22 @@ void traceVisibility(const EmbreeScene& scene, const GBuffer& g, const shared::S
   const size_t pixels = static_cast<size_t>(g.width) * g.height;
   out.visibility.assign(pixels, 0.0f);
   out.stdError.assign(pixels, 0.0f);
-  const uint32_t n = std::max(1u, s.samples);
-  const std::vector<glm::uvec2> points = sobolPoints(n);
+  const SampleTable table(sampleCount(s), s.light, light);
   forEachTile(g.width, g.height, progress, [&](uint32_t x0, uint32_t x1, uint32_t y0, uint32_t y1) {
     ShadowRayState states[kPacket];
     // INCOHERENT although a packet holds one pixel's samples: with the COHERENT flag, Embree 3.13.5's
     // rtcOccluded16 now and then never returned on these scenes (seen here, in traversal).
     QueryContext context(Query::Shadow, states);
     alignas(64) RTCRay16 ray;
-    alignas(64) int valid[kPacket];
     initPacket(ray);
     for (uint32_t y = y0; y < y1; ++y) {
       for (uint32_t x = x0; x < x1; ++x) {
         const size_t i = static_cast<size_t>(y) * g.width + x;
         ShadedPoint sp;
         if (!shadedPoint(g, i, light, s, sp)) continue;
-        double sum = 0.0, sumSquares = 0.0;
-        setOrigin(ray, sp.origin);
-        for (uint32_t first = 0; first < n; first += kPacket) {
-          const uint32_t lanes = fillSamples(ray, valid, sp, light, points, first);
-          for (ShadowRayState& st : states) {
-            st.visibility = 1.0f;
-            st.layerCount = 0;  // the layers past the count are never read
-          }
-          rtcOccluded16(valid, scene.handle(), &context.rtc, &ray);
-          for (uint32_t lane = 0; lane < lanes; ++lane) {
-            // Embree sets tfar to -inf for an occluded ray; a translucent layer left its share in v.
-            const bool blocked = valid[lane] == 0 || ray.tfar[lane] == -std::numeric_limits<float>::infinity();
-            const double v = blocked ? 0.0 : static_cast<double>(states[lane].visibility);
-            sum += v;
-            sumSquares += v * v;
-          }
-        }
-        const double mean = sum / n;
-        const double variance = n > 1 ? std::max(0.0, (sumSquares - sum * mean) / (n - 1)) : 0.0;
-        out.visibility[i] = static_cast<float>(mean);
-        out.stdError[i] = static_cast<float>(std::sqrt(variance / n));
+        const PixelEstimate e = pixelVisibility(scene.handle(), scene.hasTranslucent(), context, states, ray, sp, light, table);
+        out.visibility[i] = static_cast<float>(e.mean);
+        out.stdError[i] = static_cast<float>(std::sqrt(e.variance / table.samples()));
       }
     }
   });
@@ -162,7 +188,7 @@ void traceVisibility(const EmbreeScene& scene, const GBuffer& g, const shared::S
 void traceHitT(const EmbreeScene& scene, const GBuffer& g, const shared::ShadowLight& light,
                const ShadowSettings& s, Progress& progress, LightBuffers& out) {
   out.hitT.assign(static_cast<size_t>(g.width) * g.height, kNoBlocker);
-  const uint32_t n = std::min(s.hitTSamples, std::max(1u, s.samples));
+  const uint32_t n = std::min(s.hitTSamples, sampleCount(s));
   if (n == 0) return;
   forEachTile(g.width, g.height, progress, [&](uint32_t x0, uint32_t x1, uint32_t y0, uint32_t y1) {
     QueryContext context(Query::NearestBlocker);
@@ -174,7 +200,7 @@ void traceHitT(const EmbreeScene& scene, const GBuffer& g, const shared::ShadowL
         float nearest = std::numeric_limits<float>::infinity();
         // Single rays: a few a pixel, where a 16-wide packet would run mostly empty.
         for (uint32_t k = 0; k < n; ++k) {
-          const shared::ShadowRay r = shared::sampleLight(light, sp.from, sp.n, stratifiedSample(k, sp.rotation));
+          const shared::ShadowRay r = shared::sampleLight(light, sp.from, sp.n, stratifiedSample(k, sp.rotation.rotation));
           if (r.tMax < 0.0f) continue;
           RTCRayHit rh{};
           rh.ray.org_x = sp.origin.x;
