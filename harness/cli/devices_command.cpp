@@ -27,6 +27,7 @@ int runDevices() {
     std::cout << "   driver: " << d.driverName << " " << d.driverVersion;
     if (!d.mesaVersion.empty()) std::cout << ", Mesa " << d.mesaVersion;
     std::cout << " [" << d.driverInfo << "]\n";
+    std::cout << "   device-local buffers: " << d.uploads << "\n";
     if (d.rayTracing) {
       std::cout << "   ray tracing: yes" << (d.rayQuery ? " (ray query: yes)" : " (ray query: no)") << "\n";
     } else {

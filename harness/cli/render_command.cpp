@@ -66,7 +66,7 @@ nlohmann::ordered_json deviceJson(const DeviceInfo& d) {
   return {{"name", d.name},           {"type", d.type},
           {"api_version", d.apiVersion}, {"driver_name", d.driverName},
           {"driver_version", d.driverVersion}, {"driver_info", d.driverInfo},
-          {"mesa_version", d.mesaVersion}, {"ray_query", d.rayQuery}};
+          {"mesa_version", d.mesaVersion}, {"ray_query", d.rayQuery}, {"uploads", d.uploads}};
 }
 
 int runRender(const RenderOptions& o) {

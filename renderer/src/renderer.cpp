@@ -48,6 +48,12 @@ ShadowTracing shadowTracing(const RendererOptions& o) {
   throw RenderError("SHADOWBENCH_SHADOW_TRACING: expected \"pipeline\" or \"ray_query\", got \"" + v + "\"");
 }
 
+// RendererOptions::forceStaging, or SHADOWBENCH_FORCE_STAGING=1.
+bool forceStaging(const RendererOptions& o) {
+  const char* env = std::getenv("SHADOWBENCH_FORCE_STAGING");
+  return o.forceStaging || (env && std::string(env) == "1");
+}
+
 uint32_t lightTypeCode(LightType t) {
   switch (t) {
     case LightType::Directional: return shared::kLightDirectional;
@@ -63,7 +69,7 @@ uint32_t lightTypeCode(LightType t) {
 struct Renderer::Impl {
   explicit Impl(const RendererOptions& o)
       : instance(o.validation),
-        device(instance, o.device),
+        device(instance, o.device, forceStaging(o)),
         descriptors(device),
         timer(device, kMaxTimedPasses),
         sceneBuffers(device),
@@ -83,9 +89,10 @@ struct Renderer::Impl {
   passes::ShadowPass shadows;
   vk::Buffer uniforms;
   vk::Buffer lights;
+  vk::Readback readback;
 
   FrameResult render(const Scenario& s, const Scene& scene, uint32_t frame);
-  void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out) const;
+  void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out);
   void blendHistory(const Scenario& s, FrameResult& out);
   std::vector<std::vector<float>> history;  // the previous frame's visibility per light (debug.historyWeight)
 };
@@ -141,9 +148,10 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
     shadowLights.push_back(toShadowLight(l));
   }
   shared::FrameUniforms u = frameUniforms(s, frame);
-  vk::ensureSize(uniforms, device, sizeof(u), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  vk::ensureSize(uniforms, device, sizeof(u), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Memory::Upload);
   uniforms.write(&u, sizeof(u));
-  vk::ensureSize(lights, device, std::max<size_t>(1, shadowLights.size()) * sizeof(shared::ShadowLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  vk::ensureSize(lights, device, std::max<size_t>(1, shadowLights.size()) * sizeof(shared::ShadowLight),
+                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Memory::Upload);
   lights.write(shadowLights.data(), shadowLights.size() * sizeof(shared::ShadowLight));
 
   gbufferJittered.resize(s.width, s.height);
@@ -201,12 +209,14 @@ void Renderer::Impl::blendHistory(const Scenario& s, FrameResult& out) {
   for (size_t i = 0; i < out.lights.size(); ++i) history[i] = out.lights[i].visibility;
 }
 
-void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out) const {
+void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out) {
   size_t n = static_cast<size_t>(s.width) * s.height;
-  const float* depth = gbuffer.depth().as<float>();
-  const glm::vec4* normal = gbuffer.normal().as<glm::vec4>();
-  const glm::vec4* motion = gbuffer.motion().as<glm::vec4>();
-  const glm::vec4* position = shadows.position().as<glm::vec4>();
+  readback.fetch(device, {&gbuffer.depth(), &gbuffer.normal(), &gbuffer.motion(), &shadows.position(), &shadows.counters(),
+                          &shadows.visibility(), &shadows.hitT(), &shadows.rays()});
+  const float* depth = readback.view<float>(gbuffer.depth());
+  const glm::vec4* normal = readback.view<glm::vec4>(gbuffer.normal());
+  const glm::vec4* motion = readback.view<glm::vec4>(gbuffer.motion());
+  const glm::vec4* position = readback.view<glm::vec4>(shadows.position());
   glm::vec2 jitter = s.jitterOfFrame(out.frame);
   bool reconstructed = s.renderer.depthMode == DepthMode::Reconstructed;
   bool traced = accel.tlas() != VK_NULL_HANDLE && !s.lights.empty();
@@ -223,12 +233,12 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuf
     out.depth[p] = reconstructed && normal[p].w > 0.0f ? depth[p] + motion[p].z * jitter.x + motion[p].w * jitter.y : depth[p];
     out.position[p] = traced ? glm::vec3(position[p]) : glm::vec3(0.0f);
   }
-  const uint32_t* counters = shadows.counters().as<uint32_t>();
+  const uint32_t* counters = readback.view<uint32_t>(shadows.counters());
   for (size_t i = 0; i < s.lights.size(); ++i) {
     LightBuffers lb;
-    const float* v = shadows.visibility().as<float>() + i * n;
-    const float* h = shadows.hitT().as<float>() + i * n;
-    const float* r = shadows.rays().as<float>() + i * n;
+    const float* v = readback.view<float>(shadows.visibility()) + i * n;
+    const float* h = readback.view<float>(shadows.hitT()) + i * n;
+    const float* r = readback.view<float>(shadows.rays()) + i * n;
     lb.visibility.assign(v, v + n);
     lb.hitT.assign(h, h + n);
     lb.rays.assign(r, r + n);

@@ -10,6 +10,7 @@ add_executable(renderer_tests
   test_frame_graph.cpp
   test_far_from_origin.cpp
   test_ray_query.cpp
+  test_staging.cpp
 )
 target_link_libraries(renderer_tests PRIVATE shadowbench::renderer GTest::gtest_main)
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src ${SHADOWBENCH_SOURCE_DIR}/shaders)

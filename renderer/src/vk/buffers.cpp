@@ -1,26 +1,39 @@
 #include "vk/buffers.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace sb::vk {
 
 namespace {
 
-uint32_t findMemoryType(VkPhysicalDevice physical, uint32_t typeBits, VkMemoryPropertyFlags wanted) {
+struct MemoryType {
+  uint32_t index;
+  VkMemoryPropertyFlags flags;
+};
+
+// The first allowed type with every `wanted` flag: Vulkan orders types so that the first match is the
+// best (fastest) one for those flags.
+MemoryType findMemoryType(VkPhysicalDevice physical, uint32_t typeBits, VkMemoryPropertyFlags wanted) {
   VkPhysicalDeviceMemoryProperties mp;
   vkGetPhysicalDeviceMemoryProperties(physical, &mp);
   for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
-    if ((typeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+    if ((typeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & wanted) == wanted) return {i, mp.memoryTypes[i].propertyFlags};
   }
   throw RenderError("no Vulkan memory type with the properties the renderer needs");
 }
 
+constexpr VkMemoryPropertyFlags kHostFlags = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
 }  // namespace
 
-Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) : mDevice(device.handle()), mSize(size) {
+Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, Memory memory)
+    : mDevice(device.handle()), mSize(size) {
   VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   ci.size = size;
+  // Any device-local buffer may be a staging copy's source or destination.
   ci.usage = usage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  if (memory == Memory::Device) ci.usage |= VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check(vkCreateBuffer(mDevice, &ci, nullptr, &mBuffer), "vkCreateBuffer");
   VkMemoryRequirements req;
@@ -30,11 +43,15 @@ Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.pNext = &flags;
   ai.allocationSize = req.size;
-  ai.memoryTypeIndex = findMemoryType(device.physical(), req.memoryTypeBits,
-                                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  const MemoryType type = findMemoryType(device.physical(), req.memoryTypeBits,
+                                         memory == Memory::Device ? VkMemoryPropertyFlags{VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT} : kHostFlags);
+  ai.memoryTypeIndex = type.index;
   check(vkAllocateMemory(mDevice, &ai, nullptr, &mMemory), "vkAllocateMemory (buffer)");
   check(vkBindBufferMemory(mDevice, mBuffer, mMemory, 0), "vkBindBufferMemory");
-  check(vkMapMemory(mDevice, mMemory, 0, VK_WHOLE_SIZE, 0, &mMapped), "vkMapMemory");
+  const bool host = (type.flags & kHostFlags) == kHostFlags;
+  if (memory == Memory::Upload || (host && !device.forceStaging())) {
+    check(vkMapMemory(mDevice, mMemory, 0, VK_WHOLE_SIZE, 0, &mMapped), "vkMapMemory");
+  }
   VkBufferDeviceAddressInfo bi{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
   bi.buffer = mBuffer;
   mAddress = vkGetBufferDeviceAddress(mDevice, &bi);
@@ -65,13 +82,63 @@ void Buffer::release() {
 
 void Buffer::write(const void* src, size_t bytes, size_t offset) {
   if (offset + bytes > mSize) throw RenderError("internal: buffer write past its end");
+  if (!mMapped) throw RenderError("internal: writing a buffer the CPU cannot see (use upload)");
   if (bytes) std::memcpy(static_cast<char*>(mMapped) + offset, src, bytes);
 }
 
-void ensureSize(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
+void ensureSize(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, Memory memory) {
   // Vulkan forbids zero-sized buffers; a scene without textures still binds a 16-byte one.
   size = std::max<VkDeviceSize>(size, 16);
-  if (!buffer.valid() || buffer.size() < size) buffer = Buffer(device, size, usage);
+  if (!buffer.valid() || buffer.size() < size) buffer = Buffer(device, size, usage, memory);
+}
+
+void upload(const Device& device, Buffer& dst, const void* src, size_t bytes, size_t offset) {
+  if (bytes == 0) return;
+  if (dst.mapped()) {
+    dst.write(src, bytes, offset);
+    return;
+  }
+  if (offset + bytes > dst.size()) throw RenderError("internal: buffer upload past its end");
+  Buffer staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, Memory::Upload);
+  staging.write(src, bytes);
+  VkCommandBuffer cmd = device.beginCommands();
+  const VkBufferCopy region{0, offset, bytes};
+  vkCmdCopyBuffer(cmd, staging.handle(), dst.handle(), 1, &region);
+  device.submitAndWait(cmd);  // waits, so the staging buffer may go
+}
+
+void Readback::fetch(const Device& device, std::initializer_list<const Buffer*> buffers) {
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  for (const Buffer* b : buffers) {
+    if (b->mapped()) continue;
+    auto it = std::find_if(mStaged.begin(), mStaged.end(), [&](const Staged& s) { return s.source == b->handle(); });
+    if (it == mStaged.end()) it = mStaged.insert(mStaged.end(), Staged{b->handle(), Buffer()});
+    ensureSize(it->copy, device, b->size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, Memory::Upload);
+    if (!cmd) {
+      cmd = device.beginCommands();
+      // The frame's writes (it was waited for) made visible to the copies.
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+    }
+    const VkBufferCopy region{0, 0, b->size()};
+    vkCmdCopyBuffer(cmd, b->handle(), it->copy.handle(), 1, &region);
+  }
+  // Staging buffers of outputs that are gone (resized, or another pass's) are let go.
+  std::erase_if(mStaged, [&](const Staged& s) {
+    return std::none_of(buffers.begin(), buffers.end(), [&](const Buffer* b) { return b->handle() == s.source && !b->mapped(); });
+  });
+  if (!cmd) return;
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_HOST_READ_BIT);
+  device.submitAndWait(cmd);
+}
+
+const void* Readback::bytes(const Buffer& buffer) const {
+  if (buffer.mapped()) return buffer.as<void>();
+  for (const Staged& s : mStaged) {
+    if (s.source == buffer.handle()) return s.copy.as<void>();
+  }
+  throw RenderError("internal: an output read back before Readback::fetch");
 }
 
 Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
@@ -92,7 +159,7 @@ Image::Image(const Device& device, uint32_t width, uint32_t height, VkFormat for
   vkGetImageMemoryRequirements(mDevice, mImage, &req);
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.allocationSize = req.size;
-  ai.memoryTypeIndex = findMemoryType(device.physical(), req.memoryTypeBits, 0);
+  ai.memoryTypeIndex = findMemoryType(device.physical(), req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT).index;
   check(vkAllocateMemory(mDevice, &ai, nullptr, &mMemory), "vkAllocateMemory (image)");
   check(vkBindImageMemory(mDevice, mImage, mMemory, 0), "vkBindImageMemory");
   VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

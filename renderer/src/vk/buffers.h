@@ -1,18 +1,26 @@
 #pragma once
-// Buffers and images. Every buffer is host-visible and coherent, with a device address: on lavapipe all
-// memory is host memory anyway, and the renderer writes inputs and reads results with plain memcpy
-// (it waits for each frame). Images (raster attachments) live in whatever memory the device prefers.
+// Buffers and images. A buffer lives where its use says (Memory): what the GPU reads and writes each
+// frame in device-local memory, what the CPU rewrites each frame in host-visible memory. A device-local
+// buffer that is host-visible as well (lavapipe, integrated GPUs, resizable BAR) is mapped and written
+// directly; elsewhere upload() and Readback copy through staging buffers. Every buffer has a device
+// address. Images (raster attachments) live in device-local memory.
 #include "vk/device.h"
 
 #include <cstring>
-#include <span>
+#include <initializer_list>
+#include <vector>
 
 namespace sb::vk {
+
+enum class Memory {
+  Device,  // device-local: geometry, acceleration structures, the passes' outputs
+  Upload,  // host-visible and coherent: inputs the CPU writes every frame (uniforms, instances)
+};
 
 class Buffer {
  public:
   Buffer() = default;
-  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
+  Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, Memory memory = Memory::Device);
   ~Buffer();
   Buffer(Buffer&& o) noexcept { *this = std::move(o); }
   Buffer& operator=(Buffer&& o) noexcept;
@@ -22,17 +30,16 @@ class Buffer {
   VkBuffer handle() const { return mBuffer; }
   VkDeviceSize size() const { return mSize; }
   VkDeviceAddress address() const { return mAddress; }
-  void* data() const { return mMapped; }
   bool valid() const { return mBuffer != VK_NULL_HANDLE; }
+  // Whether the CPU can reach it directly: an Upload buffer always, a Device one where its memory is
+  // host-visible too and the device does not force staging.
+  bool mapped() const { return mMapped != nullptr; }
 
+  // Only on a mapped buffer (an internal error elsewhere): upload() works on either.
   void write(const void* src, size_t bytes, size_t offset = 0);
   template <class T>
-  void write(std::span<const T> items, size_t offset = 0) {
-    write(items.data(), items.size_bytes(), offset);
-  }
-  void fill(uint8_t value) { std::memset(mMapped, value, static_cast<size_t>(mSize)); }
-  template <class T>
   const T* as() const {
+    if (!mMapped) throw RenderError("internal: reading a buffer the CPU cannot see (use Readback)");
     return static_cast<const T*>(mMapped);
   }
 
@@ -47,7 +54,32 @@ class Buffer {
 };
 
 // Grows (recreating) only when asked for more than it has: buffers are reused across frames.
-void ensureSize(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
+void ensureSize(Buffer& buffer, const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
+                Memory memory = Memory::Device);
+
+// Writes bytes into dst at offset: directly where it is mapped, else through a staging buffer and a
+// copy the device runs before this returns.
+void upload(const Device& device, Buffer& dst, const void* src, size_t bytes, size_t offset = 0);
+
+// The CPU's view of the passes' outputs after a frame: fetch() copies every buffer that is not mapped
+// into a host-visible one of its own (one submission for all), and view() gives the bytes either way.
+// Its staging buffers are kept, grown when an output grows.
+class Readback {
+ public:
+  void fetch(const Device& device, std::initializer_list<const Buffer*> buffers);
+  template <class T>
+  const T* view(const Buffer& buffer) const {
+    return static_cast<const T*>(bytes(buffer));
+  }
+
+ private:
+  const void* bytes(const Buffer& buffer) const;
+  struct Staged {
+    VkBuffer source;
+    Buffer copy;
+  };
+  std::vector<Staged> mStaged;
+};
 
 class Image {
  public:

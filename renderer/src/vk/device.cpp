@@ -165,6 +165,18 @@ DeviceInfo describeDevice(VkPhysicalDevice p, uint32_t index) {
   info.index = index;
   info.name = props.properties.deviceName;
   info.type = typeName(props.properties.deviceType);
+  {
+    // Buffers take the first device-local memory type (buffers.cpp): its flags decide how they are reached.
+    VkPhysicalDeviceMemoryProperties mp;
+    vkGetPhysicalDeviceMemoryProperties(p, &mp);
+    const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    info.uploads = "staged";
+    for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
+      if (!(mp.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) continue;
+      if ((mp.memoryTypes[i].propertyFlags & host) == host) info.uploads = "mapped";
+      break;
+    }
+  }
   info.apiVersion = versionString(props.properties.apiVersion);
   info.driverName = driver.driverName;
   info.driverInfo = driver.driverInfo;
@@ -202,7 +214,7 @@ DeviceInfo describeDevice(VkPhysicalDevice p, uint32_t index) {
 
 // ---- Device ----
 
-Device::Device(const Instance& instance, const std::string& choice) {
+Device::Device(const Instance& instance, const std::string& choice, bool forceStaging) : mForceStaging(forceStaging) {
   std::vector<VkPhysicalDevice> devices = instance.physicalDevices();
   std::vector<DeviceInfo> infos;
   for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describeDevice(devices[i], i));
@@ -240,6 +252,7 @@ Device::Device(const Instance& instance, const std::string& choice) {
   }
   mPhysical = devices[picked];
   mInfo = infos[picked];
+  if (mForceStaging) mInfo.uploads = "staged";
 
   uint32_t nq = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(mPhysical, &nq, nullptr);

@@ -53,7 +53,8 @@ class Device {
  public:
   // Picks options.device (name substring or index), else the first discrete GPU with ray tracing, else
   // any device with it (lavapipe). Throws RenderError listing what each candidate lacks.
-  Device(const Instance& instance, const std::string& choice);
+  // forceStaging: see RendererOptions.
+  Device(const Instance& instance, const std::string& choice, bool forceStaging = false);
   ~Device();
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
@@ -68,6 +69,7 @@ class Device {
   const VkPhysicalDeviceAccelerationStructurePropertiesKHR& asProperties() const { return mAsProps; }
   float timestampPeriodNs() const { return mTimestampPeriod; }
   uint32_t timestampValidBits() const { return mTimestampBits; }
+  bool forceStaging() const { return mForceStaging; }
 
   // A primary command buffer from the device's pool, begun for one submission.
   VkCommandBuffer beginCommands() const;
@@ -87,6 +89,7 @@ class Device {
   VkPhysicalDeviceAccelerationStructurePropertiesKHR mAsProps{};
   float mTimestampPeriod = 1.0f;
   uint32_t mTimestampBits = 0;
+  bool mForceStaging = false;
 };
 
 }  // namespace sb::vk

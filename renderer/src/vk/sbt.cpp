@@ -1,5 +1,6 @@
 #include "vk/sbt.h"
 
+#include <cstring>
 #include <vector>
 
 namespace sb::vk {
@@ -33,10 +34,14 @@ ShaderBindingTable::ShaderBindingTable(const Device& device, const RayTracingPip
   // The SBT buffer's address must itself be base-aligned: over-allocate and shift.
   mBuffer = Buffer(device, total + base, VK_BUFFER_USAGE_SHADER_BINDING_TABLE_BIT_KHR);
   VkDeviceSize shift = alignUp(mBuffer.address(), base) - mBuffer.address();
-  auto put = [&](uint32_t group, VkDeviceSize offset) { mBuffer.write(handles.data() + group * handleSize, handleSize, shift + offset); };
+  std::vector<uint8_t> table(static_cast<size_t>(total + base), 0);
+  auto put = [&](uint32_t group, VkDeviceSize offset) {
+    std::memcpy(table.data() + shift + offset, handles.data() + group * handleSize, handleSize);
+  };
   for (uint32_t i = 0; i < nRaygen; ++i) put(i, i * mRaygenStride);
   for (uint32_t i = 0; i < nMiss; ++i) put(nRaygen + i, missOffset + i * recordStride);
   for (uint32_t i = 0; i < nHit; ++i) put(nRaygen + nMiss + i, hitOffset + i * recordStride);
+  upload(device, mBuffer, table.data(), table.size());
   VkDeviceAddress a = mBuffer.address() + shift;
   mMiss = {a + missOffset, recordStride, recordStride * nMiss};
   mHit = {a + hitOffset, recordStride, recordStride * nHit};

@@ -48,7 +48,7 @@ void Tlas::record(VkCommandBuffer cmd, std::vector<TlasInstance> instances) {
     // Grow with headroom so an animated instance count does not reallocate every frame.
     mCapacity = std::max<uint32_t>(count + count / 2, 16);
     mInstances = Buffer(mDevice, sizeof(VkAccelerationStructureInstanceKHR) * mCapacity,
-                        VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR);
+                        VK_BUFFER_USAGE_ACCELERATION_STRUCTURE_BUILD_INPUT_READ_ONLY_BIT_KHR, Memory::Upload);
     VkAccelerationStructureGeometryKHR g = instanceGeometry(mInstances.address());
     VkAccelerationStructureBuildGeometryInfoKHR bi{VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_BUILD_GEOMETRY_INFO_KHR};
     bi.type = VK_ACCELERATION_STRUCTURE_TYPE_TOP_LEVEL_KHR;

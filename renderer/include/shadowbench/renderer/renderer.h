@@ -31,6 +31,9 @@ struct RendererOptions {
   bool validation = false;
   // Also set by the environment variable SHADOWBENCH_SHADOW_TRACING=ray_query (or =pipeline).
   ShadowTracing shadowTracing = ShadowTracing::Pipeline;
+  // Copy through staging buffers even where device-local memory is host-visible (lavapipe), so the
+  // path a discrete GPU takes is exercised here. Also set by SHADOWBENCH_FORCE_STAGING=1.
+  bool forceStaging = false;
 };
 
 struct DeviceInfo {
@@ -44,6 +47,9 @@ struct DeviceInfo {
   std::string mesaVersion;    // from driverInfo, empty when not Mesa
   bool rayTracing = false;    // every required extension and feature is there
   bool rayQuery = false;
+  // How the renderer reaches device-local buffers on it: "mapped" (the memory is host-visible too) or
+  // "staged" (copies through staging buffers; also where RendererOptions::forceStaging says so).
+  std::string uploads;
   std::vector<std::string> missing;  // required extensions and features it lacks
 };
 

@@ -55,7 +55,8 @@ bool SceneBuffers::update(const Scene& scene, const FrameGeometry& g) {
   for (size_t i = 0; i < g.meshes.size(); ++i) {
     if (g.meshes[i] == mHeld[i]) continue;  // same mesh object: nothing moved
     const Mesh& m = *g.meshes[i];
-    mPositions.write(m.positions.data(), m.positions.size() * sizeof(glm::vec3), mRanges[i].firstVertex * sizeof(glm::vec3));
+    vk::upload(mDevice, mPositions, m.positions.data(), m.positions.size() * sizeof(glm::vec3),
+               mRanges[i].firstVertex * sizeof(glm::vec3));
     mHeld[i] = g.meshes[i];
     mChanged[i] = 1;
   }
@@ -119,7 +120,7 @@ void SceneBuffers::uploadAll(const Scene& scene, const FrameGeometry& g) {
   auto upload = [&](vk::Buffer& b, const void* data, size_t bytes, VkBufferUsageFlags usage) {
     b = vk::Buffer();
     vk::ensureSize(b, mDevice, bytes, usage);
-    b.write(data, bytes);
+    vk::upload(mDevice, b, data, bytes);
   };
   upload(mPositions, positions.data(), positions.size() * sizeof(glm::vec3), kGeometryUsage);
   upload(mUvs, uvs.data(), uvs.size() * sizeof(glm::vec2), kGeometryUsage);
@@ -145,7 +146,8 @@ void SceneBuffers::updateInstances(const FrameGeometry& g) {
   }
   mPrevTransforms.clear();
   for (const FrameInstance& fi : g.instances) mPrevTransforms.push_back(fi.worldFromObject);
-  vk::ensureSize(mInstances, mDevice, out.size() * sizeof(shared::GpuInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  vk::ensureSize(mInstances, mDevice, out.size() * sizeof(shared::GpuInstance), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                 vk::Memory::Upload);
   mInstances.write(out.data(), out.size() * sizeof(shared::GpuInstance));
   mInstanceCount = static_cast<uint32_t>(out.size());
   mInstanceMeshes.clear();
