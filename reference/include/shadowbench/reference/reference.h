@@ -34,7 +34,7 @@
 namespace sb::reference {
 
 // Bump whenever a change alters any reference output: it is part of every cache key.
-inline constexpr uint32_t kReferenceVersion = 2;
+inline constexpr uint32_t kReferenceVersion = 3;
 
 inline constexpr float kNoBlocker = -1.0f;
 
