@@ -111,13 +111,18 @@ class EmbreeEngine : public ReferenceEngine {
                                   const ChannelImage& rendered) override {
     reference::MatchedGBuffer g{rendered.width, rendered.height, rendered.at("coverage"), rendered.at("depth"),
                                 vectorChannels(rendered, "P"), vectorChannels(rendered, "N")};
-    const reference::CacheEntry entry = mCache.getMatched(scenario, frame, g);
+    // One scene for all of a scenario's frames; only the latest scenario's is kept (they run in turn).
+    const std::string key = reference::referenceKey(scenario);
+    if (key != mRendererKey) mRenderer.reset(), mRendererKey = key;
+    const reference::CacheEntry entry = mCache.getMatched(scenario, frame, g, mRenderer);
     return {readExr(entry.frames.at(0).exr), entry.fromCache};
   }
 
  private:
   reference::ReferenceCache mCache;
   std::map<std::string, reference::CacheEntry> mEntries;
+  std::string mRendererKey;
+  std::unique_ptr<reference::ReferenceRenderer> mRenderer;
 };
 
 }  // namespace

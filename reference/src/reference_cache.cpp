@@ -177,9 +177,17 @@ CacheEntry ReferenceCache::get(const Scenario& scenario, const RenderOptions& op
 
 CacheEntry ReferenceCache::getMatched(const Scenario& scenario, uint32_t frame, const MatchedGBuffer& gbuffer,
                                       const RenderOptions& options, const ProgressFn& progress) const {
+  std::unique_ptr<ReferenceRenderer> renderer;
+  return getMatched(scenario, frame, gbuffer, renderer, options, progress);
+}
+
+CacheEntry ReferenceCache::getMatched(const Scenario& scenario, uint32_t frame, const MatchedGBuffer& gbuffer,
+                                      std::unique_ptr<ReferenceRenderer>& renderer, const RenderOptions& options,
+                                      const ProgressFn& progress) const {
   return findOrRender(mDir, matchedReferenceKey(scenario, frame, gbuffer), scenario.name, {frame}, progress,
                       [&](uint32_t k, const ProgressFn& p) {
-                        return ReferenceRenderer(scenario).renderMatched(k, gbuffer, options, p);
+                        if (!renderer) renderer = std::make_unique<ReferenceRenderer>(scenario);
+                        return renderer->renderMatched(k, gbuffer, options, p);
                       });
 }
 

@@ -108,5 +108,28 @@ TEST(Matched, TheCacheStoresOneEntryPerFrameAndGBuffer) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Matched, AKeptRendererServesLaterFramesWithTheSameResult) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sb-matched-kept-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const ReferenceCache cache(dir);
+  const Scenario s = matchedScenario(0.01f);
+  std::unique_ptr<ReferenceRenderer> kept;
+  EXPECT_FALSE(cache.getMatched(s, 0, handMade(), kept).fromCache);
+  ASSERT_TRUE(kept);
+  const ReferenceRenderer* made = kept.get();
+  MatchedGBuffer other = handMade();
+  other.position[0].x = -4.0f;
+  const CacheEntry second = cache.getMatched(s, 0, other, kept);
+  EXPECT_FALSE(second.fromCache);
+  EXPECT_EQ(kept.get(), made) << "the second frame should reuse the first's scene";
+  // Byte for byte what a renderer of its own gives.
+  const ReferenceFrame fresh = ReferenceRenderer(s).renderMatched(0, other);
+  const ReferenceFrame reused = kept->renderMatched(0, other);
+  EXPECT_EQ(fresh.lights.at(0).visibility, reused.lights.at(0).visibility);
+  EXPECT_EQ(fresh.lights.at(0).stdError, reused.lights.at(0).stdError);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sb::reference::test

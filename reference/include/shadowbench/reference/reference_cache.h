@@ -10,6 +10,7 @@
 #include "shadowbench/reference/reference.h"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,12 @@ class ReferenceCache {
   // Matched mode: the entry of one frame from the renderer's G-buffer of that frame.
   CacheEntry getMatched(const Scenario& scenario, uint32_t frame, const MatchedGBuffer& gbuffer,
                         const RenderOptions& options = {}, const ProgressFn& progress = {}) const;
+  // The same, keeping the scenario's scene (assets loaded, Embree BVH built) in `renderer` between
+  // calls: empty, it is made at the first frame that is not cached, then reused. A matched run asks
+  // for every frame, and building Sponza again for each took longer than its shadow rays.
+  CacheEntry getMatched(const Scenario& scenario, uint32_t frame, const MatchedGBuffer& gbuffer,
+                        std::unique_ptr<ReferenceRenderer>& renderer, const RenderOptions& options = {},
+                        const ProgressFn& progress = {}) const;
 
  private:
   std::filesystem::path mDir;
