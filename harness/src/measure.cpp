@@ -27,6 +27,14 @@ const std::vector<float>* bufferChannel(const ChannelImage& img, BufferName b, u
   return nullptr;
 }
 
+// The regions of this scenario: its reference's depths are NDC depths of its camera.
+RegionOptions regionOptions(const Scenario& s, const MeasureOptions& o) {
+  RegionOptions r = o.regions;
+  r.nearZ = s.camera.nearZ;
+  r.farZ = s.camera.farZ;
+  return r;
+}
+
 bool stillScenario(const Scenario& s) {
   return !s.camera.moving() && std::none_of(s.lights.begin(), s.lights.end(), [](const LightTrack& l) { return !l.keys.empty(); }) &&
          std::all_of(s.geometry.begin(), s.geometry.end(), [](const GeometrySpec& g) {
@@ -67,7 +75,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
         // FLIP's error map is one per frame; the regions only choose which pixels are pooled.
         std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.flip);
         for (Region region : kRegions) {
-          RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, o.regions);
+          RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
           for (auto& [name, value] : imageMetrics(*test, *refV, mask, s.width, s.height, o.image))
             perFrame[metricKey(name, buffer, region, light)].push_back(value);
           for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip)) {
@@ -123,7 +131,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / static_cast<double>(frames));
     std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(mean, s.width, s.height), o.flip);
     for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, o.regions);
+      RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
       for (auto& [name, value] : imageMetrics(mean, *refV, mask, s.width, s.height, o.image))
         out[metricKey(name, BufferName::Accumulated, region, light)] = value;
       for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip))
@@ -140,7 +148,7 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
     const std::vector<float>* refV = first.buffers.find("V." + std::to_string(light));
     if (!refV) continue;
     for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, first.buffers.at("coverage"), first.buffers.at("depth"), s.width, s.height, o.regions);
+      RegionMask mask = regionMask(region, *refV, first.buffers.at("coverage"), first.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
       std::vector<std::vector<float>> frames;
       for (const RenderedFrame& f : m.frames) {
         if (const auto* c = bufferChannel(f.buffers, BufferName::Visibility, light)) frames.push_back(*c);

@@ -9,8 +9,15 @@ namespace {
 
 // Pixels next to a depth discontinuity: a neighbour (4-connected) whose depth differs by more than
 // the relative threshold, or a covered pixel next to background.
-std::vector<uint8_t> depthEdges(const std::vector<float>& coverage, const std::vector<float>& depth, uint32_t w, uint32_t h,
-                                float relative) {
+std::vector<uint8_t> depthEdges(const std::vector<float>& coverage, const std::vector<float>& ndcOrDistance, uint32_t w,
+                                uint32_t h, const RegionOptions& o) {
+  std::vector<float> depth = ndcOrDistance;
+  if (o.farZ > o.nearZ && o.nearZ > 0.0f) {
+    // perspectiveRH_ZO's d = f (z - n) / (z (f - n)), solved for z.
+    const double n = o.nearZ, f = o.farZ;
+    for (float& d : depth) d = static_cast<float>(f * n / std::max(f - d * (f - n), 1e-12));
+  }
+  const float relative = o.depthEdgeRelative;
   std::vector<uint8_t> edge(static_cast<size_t>(w) * h, 0);
   auto idx = [w](uint32_t x, uint32_t y) { return static_cast<size_t>(y) * w + x; };
   for (uint32_t y = 0; y < h; ++y) {
@@ -53,7 +60,7 @@ RegionMask regionMask(Region region, const std::vector<float>& v, const std::vec
   RegionMask m;
   m.inside.assign(static_cast<size_t>(w) * h, 0);
   std::vector<uint8_t> band;
-  if (region == Region::DepthEdge) band = dilate(depthEdges(coverage, depth, w, h, o.depthEdgeRelative), w, h, o.depthEdgeBand);
+  if (region == Region::DepthEdge) band = dilate(depthEdges(coverage, depth, w, h, o), w, h, o.depthEdgeBand);
   for (size_t i = 0; i < m.inside.size(); ++i) {
     if (coverage[i] <= 0.5f) continue;
     bool in = false;

@@ -82,6 +82,23 @@ TEST(Regions, DepthEdgeBandFollowsADepthStep) {
   EXPECT_FALSE(m.inside[5 * W + 19]);
 }
 
+TEST(Regions, DepthEdgesAreFoundInNdcDepthOfTheCamera) {
+  // A surface at 10 m beside one at 12 m, written as the renderers write depth: Vulkan NDC of a
+  // 5 cm .. 1000 m projection, where the two differ by about 0.02%.
+  const float n = 0.05f, f = 1000.0f;
+  auto ndc = [&](float z) { return f * (z - n) / (z * (f - n)); };
+  std::vector<float> v(N, 1.0f), coverage(N, 1.0f), depth(N, ndc(10.0f));
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 16; x < W; ++x) depth[y * W + x] = ndc(12.0f);
+  RegionOptions o;
+  o.depthEdgeBand = 2;
+  // Read as distances, the step is far below 5%: no edge.
+  EXPECT_EQ(regionMask(Region::DepthEdge, v, coverage, depth, W, H, o).count, 0u);
+  o.nearZ = n;
+  o.farZ = f;
+  EXPECT_EQ(regionMask(Region::DepthEdge, v, coverage, depth, W, H, o).count, 6u * H);
+}
+
 TEST(TemporalMetrics, StillFramesHaveNoFlicker) {
   std::vector<std::vector<float>> frames(8, std::vector<float>(N, 0.3f));
   TemporalStats s = temporalStats(frames, all());

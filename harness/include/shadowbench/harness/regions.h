@@ -18,8 +18,14 @@ struct RegionMask {
 };
 
 struct RegionOptions {
-  float depthEdgeRelative = 0.05f;  // neighbours whose depths differ by more than this fraction
+  float depthEdgeRelative = 0.05f;  // neighbours whose distances from the eye differ by more than this fraction
   int depthEdgeBand = 2;            // pixels on each side of an edge
+  // The projection the depth buffer came from: with farZ > nearZ > 0, depths are Vulkan NDC depths
+  // (0..1, as the renderers write them) and are turned back into distances along the view axis before
+  // the relative test; NDC depth itself is squeezed near 1 (a 10 m and a 12 m surface differ by 0.02%
+  // of it at a 5 cm near plane), so no surface edge would pass the test. 0: depths are distances already.
+  float nearZ = 0.0f;
+  float farZ = 0.0f;
 };
 
 // `referenceV`, `coverage` and `depth` are the reference's buffers (width * height each).
