@@ -36,6 +36,7 @@ sb_compile_shader(shadow_rmiss shadow.rmiss)
 sb_compile_shader(opaque_rahit opaque.rahit)
 sb_compile_shader(alpha_rahit alpha.rahit)
 sb_compile_shader(translucent_rahit translucent.rahit)
+sb_compile_shader(denoise_comp denoise.comp)
 # One raygen source per phase, compiled once per light type (kLight* in sampling.h); the ray-query
 # variant's compute shader the same way.
 foreach(phase 1 2)
@@ -72,6 +73,7 @@ add_library(shadowbench_renderer
   src/passes/accel/accel_pass.cpp
   src/passes/gbuffer/gbuffer_pass.cpp
   src/passes/shadows/shadow_pass.cpp
+  src/passes/denoise/denoise_pass.cpp
   src/passes/composite/composite.cpp
   ${SB_EMBEDDED_CPP}
 )

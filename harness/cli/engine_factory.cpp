@@ -50,23 +50,7 @@ class VulkanEngine : public RendererEngine {
   RenderedFrame render(uint32_t frame) override {
     FrameResult f = mRenderer.renderFrame(*mScenario, *mScene, frame);
     RenderedFrame out;
-    out.buffers = ChannelImage(f.width, f.height);
-    for (size_t i = 0; i < f.lights.size(); ++i) {
-      addLightChannels(out.buffers, "V", i, f.lights[i].visibility);
-      addLightChannels(out.buffers, "hitT", i, f.lights[i].hitT);
-      addLightChannels(out.buffers, "rays", i, f.lights[i].rays);
-    }
-    out.buffers.add("coverage") = f.coverage;
-    out.buffers.add("depth") = f.depth;
-    addVectorChannels(out.buffers, "N", f.normal);
-    // Where the shadow rays started (before the offset): matched mode's reference starts there too.
-    addVectorChannels(out.buffers, "P", f.position);
-    std::vector<float>& mx = out.buffers.add("motion.X");
-    std::vector<float>& my = out.buffers.add("motion.Y");
-    for (size_t p = 0; p < f.motion.size(); ++p) {
-      mx[p] = f.motion[p].x;
-      my[p] = f.motion[p].y;
-    }
+    out.buffers = frameChannels(f);
     out.passMs = f.passMs;
     const FrameCounters& c = f.counters;
     out.counters["rays_cast"] = static_cast<double>(c.raysTraced);
@@ -126,6 +110,28 @@ class EmbreeEngine : public ReferenceEngine {
 };
 
 }  // namespace
+
+ChannelImage frameChannels(const FrameResult& f) {
+  ChannelImage img(f.width, f.height);
+  for (size_t i = 0; i < f.lights.size(); ++i) {
+    addLightChannels(img, "V", i, f.lights[i].visibility);
+    addLightChannels(img, "hitT", i, f.lights[i].hitT);
+    addLightChannels(img, "rays", i, f.lights[i].rays);
+    if (!f.lights[i].denoised.empty()) addLightChannels(img, "denoised", i, f.lights[i].denoised);
+  }
+  img.add("coverage") = f.coverage;
+  img.add("depth") = f.depth;
+  addVectorChannels(img, "N", f.normal);
+  // Where the shadow rays started (before the offset): matched mode's reference starts there too.
+  addVectorChannels(img, "P", f.position);
+  std::vector<float>& mx = img.add("motion.X");
+  std::vector<float>& my = img.add("motion.Y");
+  for (size_t p = 0; p < f.motion.size(); ++p) {
+    mx[p] = f.motion[p].x;
+    my[p] = f.motion[p].y;
+  }
+  return img;
+}
 
 std::unique_ptr<RendererEngine> makeRendererEngine(const EngineOptions& o) { return std::make_unique<VulkanEngine>(o); }
 std::unique_ptr<ReferenceEngine> makeReferenceEngine(const EngineOptions& o) { return std::make_unique<EmbreeEngine>(o); }

@@ -1,6 +1,7 @@
 // `shadowbench render SUITE --scenario NAME --out DIR`: renders a scenario's warm-up frames, then its
 // frames, writing one multi-channel EXR and one debug-composite PNG per frame and timings.json.
 #include "commands.h"
+#include "engine_factory.h"
 #include "suite_input.h"
 
 #include "shadowbench/image/channel_image.h"
@@ -29,31 +30,6 @@ struct RenderOptions {
   std::string device;
   std::optional<uint32_t> frames;
 };
-
-ChannelImage toChannels(const FrameResult& f) {
-  ChannelImage img(f.width, f.height);
-  for (size_t i = 0; i < f.lights.size(); ++i) {
-    std::string k = std::to_string(i);
-    img.add("V." + k) = f.lights[i].visibility;
-    img.add("hitT." + k) = f.lights[i].hitT;
-    img.add("rays." + k) = f.lights[i].rays;
-  }
-  img.add("coverage") = f.coverage;
-  img.add("depth") = f.depth;
-  std::vector<float>& nx = img.add("N.X");
-  std::vector<float>& ny = img.add("N.Y");
-  std::vector<float>& nz = img.add("N.Z");
-  std::vector<float>& mx = img.add("motion.X");
-  std::vector<float>& my = img.add("motion.Y");
-  for (size_t p = 0; p < img.pixelCount(); ++p) {
-    nx[p] = f.normal[p].x;
-    ny[p] = f.normal[p].y;
-    nz[p] = f.normal[p].z;
-    mx[p] = f.motion[p].x;
-    my[p] = f.motion[p].y;
-  }
-  return img;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -119,7 +95,7 @@ int runRender(const RenderOptions& o) {
       rebuilds += f.counters.blasBuilt;
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%04u", k);
-      writeExr(std::filesystem::path(o.out) / (std::string(name) + ".exr"), toChannels(f));
+      writeExr(std::filesystem::path(o.out) / (std::string(name) + ".exr"), frameChannels(f));
       std::vector<Light> lights;
       for (const LightTrack& t : scenario.lights) lights.push_back(t.at(scenario.timeOfFrame(k)));
       writePngGrey(std::filesystem::path(o.out) / (std::string(name) + ".png"), f.width, f.height, debugComposite(f, lights));

@@ -1,5 +1,7 @@
 #include "frame_uniforms.h"
 
+#include <cmath>
+
 namespace sb {
 
 glm::mat4 jitteredProjection(const glm::mat4& p, glm::vec2 offsetPixels, glm::vec2 size) {
@@ -75,6 +77,11 @@ shared::FrameUniforms frameUniforms(const Scenario& s, uint32_t frame) {
   u.hitTThreshold = r.adaptive.hitTThreshold;
   u.adaptivePhase2Never = r.debug.adaptivePhase2Never ? 1u : 0u;
   u.lightCount = static_cast<uint32_t>(s.lights.size());
+  u.pixelSpread = static_cast<float>(2.0 * std::tan(glm::radians(static_cast<double>(pose.fovYDeg)) / 2.0) / s.height);
+  u.denoiseRadius = r.denoiser.radius;
+  u.denoiseEdgeStopping = r.denoiser.edgeStopping ? 1u : 0u;
+  u.denoiseDepthSigma = r.denoiser.depthSigma;
+  u.denoiseNormalSigma = r.denoiser.normalSigma;
   return u;
 }
 

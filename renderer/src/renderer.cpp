@@ -6,6 +6,7 @@
 #include "frame_uniforms.h"
 #include "passes/accel/accel_pass.h"
 #include "passes/accel/scene_buffers.h"
+#include "passes/denoise/denoise_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
 #include "passes/shadows/shadow_pass.h"
 #include "shadowbench/scene/shadow_light.h"
@@ -87,12 +88,13 @@ struct Renderer::Impl {
   passes::GBufferPass gbufferJittered;
   passes::GBufferPass gbufferUnjittered;  // the talk's fix 1: an extra non-jittered depth pass
   passes::ShadowPass shadows;
+  std::unique_ptr<passes::DenoisePass> denoise;  // made the first time a scenario enables it
   vk::Buffer uniforms;
   vk::Buffer lights;
   vk::Readback readback;
 
   FrameResult render(const Scenario& s, const Scene& scene, uint32_t frame);
-  void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out);
+  void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, bool denoised, FrameResult& out);
   void blendHistory(const Scenario& s, FrameResult& out);
   std::vector<std::vector<float>> history;  // the previous frame's visibility per light (debug.historyWeight)
 };
@@ -168,6 +170,12 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   shadows.bindOutputs(descriptors);
   bool haveTlas = accel.tlas() != VK_NULL_HANDLE;
   if (haveTlas) descriptors.bindTlas(accel.tlas());
+  const bool denoising = s.renderer.denoiser.enabled && haveTlas && !lightTypes.empty();
+  if (denoising) {
+    if (!denoise) denoise = std::make_unique<passes::DenoisePass>(device, descriptors);
+    denoise->resize(s.width, s.height, static_cast<uint32_t>(s.lights.size()));
+    denoise->bindOutputs(descriptors);
+  }
 
   // --- submission 2: raster and shadows ---
   cmd = device.beginCommands();
@@ -175,6 +183,7 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   if (extraPass) gbufferUnjittered.record(cmd, timer, sceneBuffers);
   // Without geometry there is nothing to trace against (and no TLAS to bind): every pixel is uncovered.
   if (haveTlas && !lightTypes.empty()) shadows.record(cmd, timer, lightTypes, s.renderer.adaptive.enabled);
+  if (denoising) denoise->record(cmd, timer, static_cast<uint32_t>(lightTypes.size()));
   device.submitAndWait(cmd);
 
   out.passMs = timer.read();
@@ -186,9 +195,13 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   }
   out.counters.blasBuildMs = out.passMs.count("blas") ? out.passMs["blas"] : 0.0;
   out.counters.tlasBuildMs = out.passMs.count("tlas") ? out.passMs["tlas"] : 0.0;
-  readBack(s, shading, out);
+  readBack(s, shading, denoising, out);
   if (!haveTlas || lightTypes.empty()) {
     for (auto& l : out.lights) std::fill(l.visibility.begin(), l.visibility.end(), 0.0f);
+  }
+  // Nothing traced, nothing to filter: the denoised buffer is the (all-zero) visibility.
+  if (s.renderer.denoiser.enabled && !denoising) {
+    for (auto& l : out.lights) l.denoised = l.visibility;
   }
   blendHistory(s, out);
   return out;
@@ -209,10 +222,12 @@ void Renderer::Impl::blendHistory(const Scenario& s, FrameResult& out) {
   for (size_t i = 0; i < out.lights.size(); ++i) history[i] = out.lights[i].visibility;
 }
 
-void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuffer, FrameResult& out) {
+void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuffer, bool denoised, FrameResult& out) {
   size_t n = static_cast<size_t>(s.width) * s.height;
+  // The denoiser's output when it ran; else visibility again (fetched once either way).
+  const vk::Buffer& denoisedBuffer = denoised ? denoise->denoised() : shadows.visibility();
   readback.fetch(device, {&gbuffer.depth(), &gbuffer.normal(), &gbuffer.motion(), &shadows.position(), &shadows.counters(),
-                          &shadows.visibility(), &shadows.hitT(), &shadows.rays()});
+                          &shadows.visibility(), &shadows.hitT(), &shadows.rays(), &denoisedBuffer});
   const float* depth = readback.view<float>(gbuffer.depth());
   const glm::vec4* normal = readback.view<glm::vec4>(gbuffer.normal());
   const glm::vec4* motion = readback.view<glm::vec4>(gbuffer.motion());
@@ -242,6 +257,10 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuf
     lb.visibility.assign(v, v + n);
     lb.hitT.assign(h, h + n);
     lb.rays.assign(r, r + n);
+    if (denoised) {
+      const float* d = readback.view<float>(denoisedBuffer) + i * n;
+      lb.denoised.assign(d, d + n);
+    }
     out.lights.push_back(std::move(lb));
     LightCounters c;
     if (traced) {

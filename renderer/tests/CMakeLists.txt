@@ -11,6 +11,7 @@ add_executable(renderer_tests
   test_far_from_origin.cpp
   test_ray_query.cpp
   test_staging.cpp
+  test_denoise.cpp
 )
 target_link_libraries(renderer_tests PRIVATE shadowbench::renderer GTest::gtest_main)
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src ${SHADOWBENCH_SOURCE_DIR}/shaders)

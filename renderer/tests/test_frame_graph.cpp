@@ -2,6 +2,7 @@
 // that runs before it, under the same binding.
 #include "passes/accel/accel_pass.h"
 #include "passes/accel/scene_buffers.h"
+#include "passes/denoise/denoise_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
 #include "passes/shadows/shadow_pass.h"
 
@@ -15,7 +16,7 @@ namespace {
 TEST(FrameGraph, EveryInputIsProducedEarlier) {
   const std::vector<std::pair<std::string, const SlotTable*>> order = {
       {"frame", &frameInputs()},   {"scene", &SceneBuffers::slots()}, {"accel", &AccelPass::slots()},
-      {"gbuffer", &GBufferPass::slots()}, {"shadows", &ShadowPass::slots()}};
+      {"gbuffer", &GBufferPass::slots()}, {"shadows", &ShadowPass::slots()}, {"denoise", &DenoisePass::slots()}};
   std::map<std::string, uint32_t> produced;  // name -> binding
   for (const auto& [pass, table] : order) {
     for (const Slot& s : *table) {
@@ -29,6 +30,7 @@ TEST(FrameGraph, EveryInputIsProducedEarlier) {
     }
   }
   EXPECT_TRUE(produced.count("visibility"));
+  EXPECT_TRUE(produced.count("denoised"));
 }
 
 }  // namespace

@@ -37,7 +37,9 @@ SB_CONST uint kBindMaterials = 15;  // GpuMaterial[]
 SB_CONST uint kBindTextures = 16;   // GpuTexture[]
 SB_CONST uint kBindTexels = 17;     // uint[]: RGBA8 texels, row 0 at the top
 SB_CONST uint kBindInstances = 18;  // GpuInstance[] (raster)
-SB_CONST uint kBindingCount = 19;
+SB_CONST uint kBindDenoiseScratch = 19;  // float per pixel per light: the denoiser's first (x) pass
+SB_CONST uint kBindDenoised = 20;   // float per pixel per light: denoised visibility
+SB_CONST uint kBindingCount = 21;
 
 // Counters per light, in this order (skip reasons as sampling.h's skipReason numbers them).
 SB_CONST uint kCounterRaysTraced = 0u;
@@ -92,12 +94,18 @@ struct FrameUniforms {
   float hitTThreshold;
   uint adaptivePhase2Never;
   uint lightCount;
+  float pixelSpread;            // a pixel's width at 1 m from the eye: 2 tan(fov_y / 2) / height
+  uint denoiseRadius;           // renderer.denoiser: the kernel radius's cap, pixels
+  uint denoiseEdgeStopping;
+  float denoiseDepthSigma;
+  float denoiseNormalSigma;
+  uint pad0, pad1, pad2;        // to a multiple of 16 bytes, as std430 rounds the struct
 };
 
 struct PushConstants {
   uint instance;  // raster: index into GpuInstance[]
   uint light;     // shadows: index into ShadowLight[] and the per-light output planes
-  uint camera;    // raster: kCamera*
+  uint camera;    // raster: kCamera*; denoise: the pass (0 along x, 1 along y)
   uint pad0;
 };
 
@@ -153,7 +161,7 @@ struct ShadowPayload {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 16 + 16 * 4, "FrameUniforms must match std430");
+static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 16 + 24 * 4, "FrameUniforms must match std430");
 static_assert(sizeof(PushConstants) == 16, "PushConstants must match std430");
 static_assert(sizeof(GpuInstance) == 144, "GpuInstance must match std430");
 static_assert(sizeof(GpuMesh) == 16, "GpuMesh must match std430");
