@@ -13,7 +13,8 @@
 //   angle between the normals (1 - cos over normalSigma). Without it (the control), shadows bleed
 //   across depth edges.
 // Pixels without rays (no surface, or skipped: V = 0 by rule) neither change nor count. pc.camera is
-// the pass: 0 filters visibility along x into the scratch plane, 1 filters that along y into denoised.
+// the pass: 0 works out each pixel's radius and filters visibility along x into the scratch plane
+// (with the radius beside it), 1 filters that along y into denoised with the same radius.
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 
@@ -23,7 +24,7 @@ layout(std430, set = 0, binding = kBindPosition) readonly buffer PositionBlock {
 layout(std430, set = 0, binding = kBindVisibility) readonly buffer VisibilityBlock { float visibility[]; };
 layout(std430, set = 0, binding = kBindHitT) readonly buffer HitTBlock { float hitT[]; };
 layout(std430, set = 0, binding = kBindRays) readonly buffer RaysBlock { float rays[]; };
-layout(std430, set = 0, binding = kBindDenoiseScratch) buffer ScratchBlock { float scratch[]; };
+layout(std430, set = 0, binding = kBindDenoiseScratch) buffer ScratchBlock { vec2 scratch[]; };  // (V along x, radius)
 layout(std430, set = 0, binding = kBindDenoised) buffer DenoisedBlock { float denoised[]; };
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
@@ -65,16 +66,21 @@ void main() {
   uint planeBase = pc.light * pixels;
   uint idx = uint(pixel.y) * frame.width + uint(pixel.x);
   bool second = pc.camera == 1u;
-  float centre = second ? scratch[planeBase + idx] : visibility[planeBase + idx];
+  float centre = second ? scratch[planeBase + idx].x : visibility[planeBase + idx];
   float result = centre;
+  float radius = 0.0;
   vec4 nc = normals[idx];
   if (nc.w != 0.0 && rays[planeBase + idx] > 0.0) {
     vec3 p = positions[idx].xyz;
     vec3 n = nc.xyz;
     float eyeDistance = max(length(p - frame.eye.xyz), 1e-4);
-    float d = blockerDistance(pixel, planeBase);
-    float radius = d > 0.0 ? 0.5 * penumbraWidth(lights[pc.light], p, d) / (eyeDistance * frame.pixelSpread) : 0.0;
-    radius = min(radius, float(frame.denoiseRadius));
+    if (second) {
+      radius = scratch[planeBase + idx].y;
+    } else {
+      float d = blockerDistance(pixel, planeBase);
+      radius = d > 0.0 ? 0.5 * penumbraWidth(lights[pc.light], p, d) / (eyeDistance * frame.pixelSpread) : 0.0;
+      radius = min(radius, float(frame.denoiseRadius));
+    }
     int taps = int(ceil(radius));
     if (taps > 0) {
       float sigma = max(0.5 * radius, 0.5);
@@ -94,7 +100,7 @@ void main() {
           w *= exp(-plane / frame.denoiseDepthSigma);
           w *= exp(-(1.0 - max(dot(n, qn.xyz), 0.0)) / frame.denoiseNormalSigma);
         }
-        sum += w * (second ? scratch[planeBase + qi] : visibility[planeBase + qi]);
+        sum += w * (second ? scratch[planeBase + qi].x : visibility[planeBase + qi]);
         weights += w;
       }
       result = sum / weights;
@@ -103,6 +109,6 @@ void main() {
   if (second) {
     denoised[planeBase + idx] = result;
   } else {
-    scratch[planeBase + idx] = result;
+    scratch[planeBase + idx] = vec2(result, radius);
   }
 }

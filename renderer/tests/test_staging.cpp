@@ -1,7 +1,7 @@
 // Device-local buffers reached through staging copies (the path a discrete GPU takes: its fast memory
 // is not host-visible) against the mapped path lavapipe takes by default: uploads of geometry,
 // textures and the binding table, per-frame deformed positions, and the read-back of every output
-// must give the same frame, bit for bit.
+// (the denoiser's included) must give the same frame, bit for bit.
 #include "test_scenes.h"
 
 namespace sb {
@@ -28,6 +28,7 @@ void expectSame(const Scenario& s, uint32_t frames) {
       EXPECT_EQ(a.lights[i].visibility, b.lights[i].visibility) << "frame " << f << " light " << i;
       EXPECT_EQ(a.lights[i].hitT, b.lights[i].hitT) << "frame " << f << " light " << i;
       EXPECT_EQ(a.lights[i].rays, b.lights[i].rays) << "frame " << f << " light " << i;
+      EXPECT_EQ(a.lights[i].denoised, b.lights[i].denoised) << "frame " << f << " light " << i;
       EXPECT_EQ(a.counters.lights[i].raysTraced, b.counters.lights[i].raysTraced) << "frame " << f;
       EXPECT_EQ(a.counters.lights[i].skippedFacesAway, b.counters.lights[i].skippedFacesAway) << "frame " << f;
     }
@@ -59,6 +60,7 @@ TEST(Staging, AlphaTestedTexturesAndEveryOutputMatchTheMappedPath) {
                               Json{{"camera", {{"eye", {0, 6, 8}}, {"target", {0, 0, 1}}, {"fov_y_deg", 60}}}});
   s.renderer.raysPerPixel = 2;
   s.renderer.adaptive.enabled = true;
+  s.renderer.denoiser.enabled = true;  // its output is read back too
   expectSame(s, 2);
 }
 

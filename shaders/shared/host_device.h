@@ -37,7 +37,7 @@ SB_CONST uint kBindMaterials = 15;  // GpuMaterial[]
 SB_CONST uint kBindTextures = 16;   // GpuTexture[]
 SB_CONST uint kBindTexels = 17;     // uint[]: RGBA8 texels, row 0 at the top
 SB_CONST uint kBindInstances = 18;  // GpuInstance[] (raster)
-SB_CONST uint kBindDenoiseScratch = 19;  // float per pixel per light: the denoiser's first (x) pass
+SB_CONST uint kBindDenoiseScratch = 19;  // vec2 per pixel per light: the denoiser's pass along x, its radius
 SB_CONST uint kBindDenoised = 20;   // float per pixel per light: denoised visibility
 SB_CONST uint kBindingCount = 21;
 

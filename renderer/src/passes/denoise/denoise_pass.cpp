@@ -12,7 +12,7 @@ const SlotTable& DenoisePass::slots() {
       {"visibility", shared::kBindVisibility, SlotUse::Input, "V per light"},
       {"hitT", shared::kBindHitT, SlotUse::Input, "blocker distance per light (penumbra width)"},
       {"rays", shared::kBindRays, SlotUse::Input, "rays per pixel: pixels without rays are left alone"},
-      {"denoise_scratch", shared::kBindDenoiseScratch, SlotUse::Output, "the pass along x"},
+      {"denoise_scratch", shared::kBindDenoiseScratch, SlotUse::Output, "the pass along x, and each pixel's radius"},
       {"denoised", shared::kBindDenoised, SlotUse::Output, "denoised V per light"},
   };
   return t;
@@ -28,7 +28,7 @@ void DenoisePass::resize(uint32_t width, uint32_t height, uint32_t lights) {
   mHeight = height;
   mLights = lights;
   const size_t bytes = static_cast<size_t>(width) * height * lights * sizeof(float);
-  mScratch = vk::Buffer(mDevice, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  mScratch = vk::Buffer(mDevice, 2 * bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);  // (V along x, radius)
   mDenoised = vk::Buffer(mDevice, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }
 
