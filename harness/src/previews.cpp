@@ -5,6 +5,7 @@
 #include "shadowbench/image/channel_image.h"
 #include "shadowbench/image/magma.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -34,6 +35,14 @@ std::vector<float> temporalStd(const std::vector<std::vector<float>>& frames, si
   return temporalStats(frames, all).stdPerPixel;
 }
 
+// The channel the previews show: the denoiser's output where a gate of the scenario reads it and the
+// renderer wrote it, so a person sees what is judged; else the raw visibility.
+std::string previewChannel(const Scenario& s, const RenderedFrame& f) {
+  const bool gatedOnDenoised =
+      std::any_of(s.gates.begin(), s.gates.end(), [](const GateSpec& g) { return g.buffer == BufferName::Denoised; });
+  return gatedOnDenoised && f.buffers.find("denoised.0") ? "denoised.0" : "V.0";
+}
+
 }  // namespace
 
 // Previews a person can look at. Paths are relative to the run folder. Only light 0 is shown: the
@@ -45,7 +54,8 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
   if (o.outDir.empty() || m.references.empty() || s.lights.empty()) return;
   const auto& [k, ref] = *m.references.begin();
   if (k >= m.frames.size()) return;
-  const std::vector<float>* test = m.frames[k].buffers.find("V.0");
+  const std::string channel = previewChannel(s, m.frames[k]);
+  const std::vector<float>* test = m.frames[k].buffers.find(channel);
   const std::vector<float>* truth = ref.buffers.find("V.0");
   if (!test || !truth) return;
   fs::path rel = fs::path(suite.name) / s.name;
@@ -68,8 +78,8 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
 
   std::vector<std::vector<float>> timed;
   for (const RenderedFrame& f : m.frames)
-    if (const std::vector<float>* v = f.buffers.find("V.0")) timed.push_back(*v);
-  // Every timed frame must have V.0, or index k would not be timed frame k.
+    if (const std::vector<float>* v = f.buffers.find(channel)) timed.push_back(*v);
+  // Every timed frame must have the channel, or index k would not be timed frame k.
   if (timed.size() != m.frames.size()) return;
   if (timed.size() >= 2) {
     writePngRgb8(record("temporal_std"), s.width, s.height, magmaImage(temporalStd(timed, test->size()), kTemporalStdScaleMax));

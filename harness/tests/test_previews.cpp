@@ -84,6 +84,42 @@ TEST(Previews, WritesImagesHeatMapsAndFrameStrip) {
   fs::remove_all(o.outDir);
 }
 
+TEST(Previews, AScenarioGatedOnTheDenoisedBufferShowsIt) {
+  const uint32_t w = 16, h = 8;
+  Scenario s;
+  s.name = "denoised";
+  s.width = w;
+  s.height = h;
+  s.lights.resize(1);
+  Suite suite;
+  suite.name = "unit";
+  Measurements m;
+  RenderedFrame f;
+  f.buffers = ChannelImage(w, h);
+  f.buffers.add("V.0", 0.0f);
+  f.buffers.add("denoised.0", 1.0f);
+  m.frames = {f, f};
+  ReferenceFrame ref;
+  ref.buffers = ChannelImage(w, h);
+  ref.buffers.add("V.0", 1.0f);
+  m.references[0] = ref;
+  RunOptions o;
+  o.outDir = fs::temp_directory_path() / ("sb-previews-denoised-" + std::to_string(::getpid()));
+  // Gated on visibility: the raw V (all 0) is shown, and differs from the reference everywhere.
+  ScenarioResult r;
+  GateSpec g;
+  s.gates = {g};
+  writeImages(o, suite, s, m, r);
+  int iw = 0, ih = 0;
+  EXPECT_EQ(readRgb8(o.outDir / r.images["difference"], iw, ih).at(0), 255);
+  // Gated on denoised: the denoised V (all 1) is shown, and agrees with the reference.
+  s.gates[0].buffer = BufferName::Denoised;
+  writeImages(o, suite, s, m, r);
+  EXPECT_EQ(readRgb8(o.outDir / r.images["difference"], iw, ih).at(0), 0);
+  EXPECT_EQ(readRgb8(o.outDir / r.images["frame_1"], iw, ih).at(0), 255);
+  fs::remove_all(o.outDir);
+}
+
 TEST(Previews, NothingWithoutAReference) {
   Scenario s;
   s.lights.resize(1);
