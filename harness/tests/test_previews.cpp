@@ -24,6 +24,15 @@ std::vector<uint8_t> readRgb8(const fs::path& f, int& w, int& h) {
   return px;
 }
 
+Scenario oneLight(const std::string& name, uint32_t w, uint32_t h) {
+  Scenario s;
+  s.name = name;
+  s.width = w;
+  s.height = h;
+  s.lights.resize(1);
+  return s;
+}
+
 TEST(Previews, FrameStripIsEvenlySpacedWithEnds) {
   EXPECT_EQ(frameStripIndices(8), (std::vector<uint32_t>{0, 2, 5, 7}));
   EXPECT_EQ(frameStripIndices(16), (std::vector<uint32_t>{0, 5, 10, 15}));
@@ -34,11 +43,7 @@ TEST(Previews, FrameStripIsEvenlySpacedWithEnds) {
 
 TEST(Previews, WritesImagesHeatMapsAndFrameStrip) {
   const uint32_t w = 64, h = 8;  // wide enough that FLIP's filters leave the far end untouched
-  Scenario s;
-  s.name = "still";
-  s.width = w;
-  s.height = h;
-  s.lights.resize(1);
+  Scenario s = oneLight("still", w, h);
   Suite suite;
   suite.name = "unit";
   Measurements m;
@@ -86,11 +91,7 @@ TEST(Previews, WritesImagesHeatMapsAndFrameStrip) {
 
 TEST(Previews, AScenarioGatedOnTheDenoisedBufferShowsIt) {
   const uint32_t w = 16, h = 8;
-  Scenario s;
-  s.name = "denoised";
-  s.width = w;
-  s.height = h;
-  s.lights.resize(1);
+  Scenario s = oneLight("denoised", w, h);
   Suite suite;
   suite.name = "unit";
   Measurements m;
