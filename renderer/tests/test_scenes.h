@@ -12,6 +12,21 @@ namespace sb::test {
 
 using Json = nlohmann::ordered_json;
 
+// One scenario from its JSON, through the real suite parser (assets resolve in suites/); a parse
+// error fails the test and gives an empty scenario.
+inline Scenario parsedScenario(const Json& scenario) {
+  Json suite = {{"scenarios", Json::array({scenario})}};
+  Diagnostics d;
+  Suite parsed = parseSuiteText(suite.dump(), "test.json", SHADOWBENCH_SOURCE_DIR "/suites", d);
+  if (!d.empty()) {
+    std::string all;
+    for (const Diagnostic& i : d.items()) all += i.str() + "\n";
+    ADD_FAILURE() << all;
+    return Scenario{};
+  }
+  return parsed.scenarios.at(0);
+}
+
 // A 64x64 scenario with one procedural item; `patch` is merged into it (RFC 7386).
 inline Scenario scenario(const std::string& procedural, const Json& params, const Json& lights, const Json& patch = Json::object()) {
   Json s = {{"name", "test"},
@@ -23,16 +38,7 @@ inline Scenario scenario(const std::string& procedural, const Json& params, cons
             {"lights", lights},
             {"geometry", Json::array({Json{{"procedural", procedural}, {"params", params}}})}};
   s.merge_patch(patch);
-  Json suite = {{"scenarios", Json::array({s})}};
-  Diagnostics d;
-  Suite parsed = parseSuiteText(suite.dump(), "test.json", SHADOWBENCH_SOURCE_DIR "/suites", d);
-  if (!d.empty()) {
-    std::string all;
-    for (const Diagnostic& i : d.items()) all += i.str() + "\n";
-    ADD_FAILURE() << all;
-    return Scenario{};
-  }
-  return parsed.scenarios.at(0);
+  return parsedScenario(s);
 }
 
 inline Json hardSunDown() { return Json::array({Json{{"type", "directional"}, {"direction", {0, -1, 0}}, {"angular_diameter_deg", 0}}}); }

@@ -4,8 +4,9 @@
 function(sb_proof name)
   add_executable(proof_${name} ${name}.cpp)
   target_link_libraries(proof_${name} PRIVATE shadowbench::renderer shadowbench::reference GTest::gtest_main)
-  # The shared GLSL/C++ headers (sampling.h, ray_origin.h) are read by the proofs too.
-  target_include_directories(proof_${name} PRIVATE ${SHADOWBENCH_SOURCE_DIR}/shaders)
+  # The shared GLSL/C++ headers (sampling.h, ray_origin.h) are read by the proofs too, and the
+  # renderer tests' scenario helpers (renderer/tests/test_scenes.h) serve them.
+  target_include_directories(proof_${name} PRIVATE ${SHADOWBENCH_SOURCE_DIR}/shaders ${SHADOWBENCH_SOURCE_DIR}/renderer/tests)
   target_compile_definitions(proof_${name} PRIVATE SHADOWBENCH_SOURCE_DIR="${SHADOWBENCH_SOURCE_DIR}")
   gtest_discover_tests(proof_${name} PROPERTIES LABELS lavapipe
     ENVIRONMENT "SHADOWBENCH_VALIDATION=1;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa_shader_cache"

@@ -2,6 +2,8 @@
 // What the proofs share: scenarios written as suite JSON (so they go through the real parser), one
 // Vulkan renderer per test binary under the validation layer, the Embree reference on the same scene,
 // and the masks and per-pixel statistics the proofs compare them with.
+#include "test_scenes.h"
+
 #include "shadowbench/reference/reference.h"
 #include "shadowbench/renderer/renderer.h"
 #include "shadowbench/scene/build_scene.h"
@@ -16,7 +18,7 @@
 
 namespace sb::proof {
 
-using Json = nlohmann::ordered_json;
+using test::Json;
 
 // A still scenario: `geometry` is the suite's geometry array; `patch` is merged in last (RFC 7386).
 inline Scenario scenario(const Json& geometry, const Json& lights, const Json& camera, const Json& patch = Json::object()) {
@@ -29,24 +31,12 @@ inline Scenario scenario(const Json& geometry, const Json& lights, const Json& c
             {"lights", lights},
             {"geometry", geometry}};
   s.merge_patch(patch);
-  Json suite = {{"scenarios", Json::array({s})}};
-  Diagnostics d;
-  Suite parsed = parseSuiteText(suite.dump(), "proof.json", SHADOWBENCH_SOURCE_DIR "/suites", d);
-  if (!d.empty()) {
-    std::string all;
-    for (const Diagnostic& i : d.items()) all += i.str() + "\n";
-    ADD_FAILURE() << all;
-    return Scenario{};
-  }
-  return parsed.scenarios.at(0);
+  return test::parsedScenario(s);
 }
 
 // One renderer for the whole test binary (pipeline creation is the slow part on lavapipe), with the
 // validation layer on: every proof also checks that it stayed silent.
-inline Renderer& renderer() {
-  static std::unique_ptr<Renderer> r = std::make_unique<Renderer>(RendererOptions{"", true});
-  return *r;
-}
+using test::renderer;
 
 inline void expectNoValidationMessages() {
   ValidationCounts v = renderer().validation();
