@@ -1,31 +1,11 @@
 #include "vk/buffers.h"
 
+#include "vk/memory.h"
+
 #include <algorithm>
 #include <utility>
 
 namespace sb::vk {
-
-namespace {
-
-struct MemoryType {
-  uint32_t index;
-  VkMemoryPropertyFlags flags;
-};
-
-// The first allowed type with every `wanted` flag: Vulkan orders types so that the first match is the
-// best (fastest) one for those flags.
-MemoryType findMemoryType(VkPhysicalDevice physical, uint32_t typeBits, VkMemoryPropertyFlags wanted) {
-  VkPhysicalDeviceMemoryProperties mp;
-  vkGetPhysicalDeviceMemoryProperties(physical, &mp);
-  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
-    if ((typeBits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & wanted) == wanted) return {i, mp.memoryTypes[i].propertyFlags};
-  }
-  throw RenderError("no Vulkan memory type with the properties the renderer needs");
-}
-
-constexpr VkMemoryPropertyFlags kHostFlags = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-
-}  // namespace
 
 Buffer::Buffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, Memory memory)
     : mDevice(device.handle()), mSize(size) {

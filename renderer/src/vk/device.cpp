@@ -1,5 +1,7 @@
 #include "vk/device.h"
 
+#include "vk/memory.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -165,18 +167,9 @@ DeviceInfo describeDevice(VkPhysicalDevice p, uint32_t index) {
   info.index = index;
   info.name = props.properties.deviceName;
   info.type = typeName(props.properties.deviceType);
-  {
-    // Buffers take the first device-local memory type (buffers.cpp): its flags decide how they are reached.
-    VkPhysicalDeviceMemoryProperties mp;
-    vkGetPhysicalDeviceMemoryProperties(p, &mp);
-    const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    info.uploads = "staged";
-    for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
-      if (!(mp.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) continue;
-      if ((mp.memoryTypes[i].propertyFlags & host) == host) info.uploads = "mapped";
-      break;
-    }
-  }
+  // Buffers take the first device-local memory type (buffers.cpp): its flags decide how they are reached.
+  const std::optional<MemoryType> local = firstMemoryType(p, ~0u, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  info.uploads = local && (local->flags & kHostFlags) == kHostFlags ? "mapped" : "staged";
   info.apiVersion = versionString(props.properties.apiVersion);
   info.driverName = driver.driverName;
   info.driverInfo = driver.driverInfo;
