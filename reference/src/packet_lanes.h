@@ -10,16 +10,16 @@
 
 namespace sb::reference {
 
-inline Float8 sqrt8(Float8 x) {
+SB_LANES Float8 sqrt8(Float8 x) {
   for (uint32_t i = 0; i < kHalf; ++i) x[i] = std::sqrt(x[i]);
   return x;
 }
 
-inline Float8 max0(Float8 x) { return x > 0.0f ? x : Float8{}; }  // std::max(0.0f, x), NaN and -0 included
+SB_LANES Float8 max0(Float8 x) { return x > 0.0f ? x : Float8{}; }  // std::max(0.0f, x), NaN and -0 included
 
 // Lanes `lane` .. lane + 7 of sampleLight16 (samples first .. first + 7). Inline, so the visibility
 // pass's own clones inline it too: a call between them left its values to be stored and read back.
-__attribute__((always_inline)) inline void sampleLight8(const shared::ShadowLight& L, glm::vec3 p, glm::vec3 n, const SampleRow& row, uint32_t first,
+SB_LANES void sampleLight8(const shared::ShadowLight& L, glm::vec3 p, glm::vec3 n, const SampleRow& row, uint32_t first,
                   uint32_t lane, PacketRays& r) {
   const Float8 ux = load8(row.ux + first), uy = load8(row.uy + first);
   Float8 dx, dy, dz, t;

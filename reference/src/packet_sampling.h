@@ -37,20 +37,25 @@ inline constexpr uint32_t kPacketLanes = 16;
 // per-sample code stays in registers whatever the compiler's vectoriser makes of a loop; elementwise
 // IEEE arithmetic, the same bits as the scalar code. (Sixteen-lane values were split lane by lane
 // without AVX-512.)
-// GCC notes that passing these by value changes the ABI between AVX and non-AVX code; they are only
-// passed between inline functions of one translation unit, so the note does not apply.
+// Passing these by value is a different ABI in AVX code (one ymm register) and in baseline code (memory):
+// an AVX2 clone that calls a baseline-built helper taking or returning one reads garbage. So every
+// function with a Float8 or Int8 parameter or result is SB_LANES, always inlined into the clone that
+// calls it, at every optimisation level: an unoptimised build does not inline a plain `inline`, and its
+// calls crossed the two ABIs (issue 21: ASan's SEGV in load8 under the Debug build). With nothing passed
+// across a call, GCC's -Wpsabi note about that ABI change does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
+#define SB_LANES __attribute__((always_inline)) inline
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = int32_t __attribute__((vector_size(32)));
 inline constexpr uint32_t kHalf = 8;
 
-inline Float8 load8(const float* p) {
+SB_LANES Float8 load8(const float* p) {
   Float8 v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store8(float* p, Float8 v) { std::memcpy(p, &v, sizeof v); }
-inline void store8(int* p, Int8 v) { std::memcpy(p, &v, sizeof v); }
+SB_LANES void store8(float* p, Float8 v) { std::memcpy(p, &v, sizeof v); }
+SB_LANES void store8(int* p, Int8 v) { std::memcpy(p, &v, sizeof v); }
 
 struct PacketRays {
   alignas(32) float dirX[kPacketLanes];

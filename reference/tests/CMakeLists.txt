@@ -1,3 +1,7 @@
+# Every test here also carries the label `reference`, so ci/debug-reference can run them in its small
+# Debug tree (where the other modules' tests are not built).
+set_property(DIRECTORY PROPERTY LABELS reference)
+
 add_executable(reference_tests
   test_penumbra.cpp
   test_layers_and_alpha.cpp
