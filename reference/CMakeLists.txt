@@ -11,6 +11,7 @@ add_library(shadowbench_reference
   src/content_hash.cpp
   src/cache_key.cpp
   src/reference_cache.cpp
+  src/occlusion_bench.cpp
 )
 add_library(shadowbench::reference ALIAS shadowbench_reference)
 target_include_directories(shadowbench_reference PUBLIC include PRIVATE src)

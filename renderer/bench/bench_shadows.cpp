@@ -8,10 +8,7 @@
 // raygen traced; the reference's Embree scene and filters (the alpha test of the alpha-tested variant)
 // trace them on one thread, one ray at a time (rtcOccluded1) and in 16-wide packets of neighbouring
 // pixels (rtcOccluded16), timed by the host's steady clock.
-#include "embree_scene.h"
-#include "embree_device.h"
-#include "filters.h"
-
+#include "shadowbench/reference/occlusion_bench.h"
 #include "shadowbench/renderer/renderer.h"
 #include "shadowbench/scene/build_scene.h"
 #include "shadowbench/scene/shadow_light.h"
@@ -100,10 +97,10 @@ void BM_ShadowPass(benchmark::State& state) {
 }
 
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU.
-std::vector<RTCRay> sameRays(const Scenario& s, const FrameResult& f) {
+std::vector<reference::OcclusionRay> sameRays(const Scenario& s, const FrameResult& f) {
   const shared::ShadowLight light = toShadowLight(s.lights[0].at(0.0));
   const RendererSettings& r = s.renderer;
-  std::vector<RTCRay> rays;
+  std::vector<reference::OcclusionRay> rays;
   for (uint32_t y = 0; y < f.height; ++y) {
     for (uint32_t x = 0; x < f.width; ++x) {
       const size_t p = static_cast<size_t>(y) * f.width + x;
@@ -112,14 +109,7 @@ std::vector<RTCRay> sameRays(const Scenario& s, const FrameResult& f) {
       const uint32_t seed = shared::pixelSeed(glm::uvec2(x, y), std::max(r.tileSize, 1u), f.frame, r.seedFrameIndex ? 1u : 0u, s.seeds.base);
       const shared::ShadowRay sr = shared::sampleLight(light, pos, n, shared::randomSquare(seed, 0));
       if (sr.tMax < 0.0f) continue;
-      const glm::vec3 o = shared::offsetRayOrigin(pos, n, r.normalOffset);
-      RTCRay ray{};
-      ray.org_x = o.x, ray.org_y = o.y, ray.org_z = o.z;
-      ray.dir_x = sr.direction.x, ray.dir_y = sr.direction.y, ray.dir_z = sr.direction.z;
-      ray.tnear = 0.0f;
-      ray.tfar = sr.tMax;
-      ray.mask = 0xFFFFFFFFu;
-      rays.push_back(ray);
+      rays.push_back({shared::offsetRayOrigin(pos, n, r.normalOffset), sr.direction, sr.tMax});
     }
   }
   return rays;
@@ -128,8 +118,7 @@ std::vector<RTCRay> sameRays(const Scenario& s, const FrameResult& f) {
 struct EmbreeFixture {
   Scenario scenario;
   Scene scene;
-  std::unique_ptr<reference::EmbreeScene> embree;
-  std::vector<RTCRay> rays;
+  std::unique_ptr<reference::OcclusionBench> embree;
   uint64_t rendererRays = 0;
 };
 
@@ -139,16 +128,15 @@ EmbreeFixture embreeFixture(const benchmark::State& state) {
   f.scene = buildScene(f.scenario);
   FrameResult frame = renderer().renderFrame(f.scenario, f.scene, 0);
   f.rendererRays = frame.counters.raysTraced;
-  f.rays = sameRays(f.scenario, frame);
-  f.embree = std::make_unique<reference::EmbreeScene>(f.scene, f.scene.at(0.0));
-  reference::setDenormalsToZero();
+  f.embree = std::make_unique<reference::OcclusionBench>(f.scene, f.scene.at(0.0), sameRays(f.scenario, frame));
   return f;
 }
 
 void report(benchmark::State& state, const EmbreeFixture& f, double seconds, const char* label, size_t blocked) {
-  state.counters["blocked"] = f.rays.empty() ? 0.0 : static_cast<double>(blocked) / static_cast<double>(f.rays.size());
-  state.counters["Mrays/s"] = seconds > 0 ? static_cast<double>(f.rays.size()) * state.iterations() / seconds * 1e-6 : 0.0;
-  state.counters["rays/frame"] = static_cast<double>(f.rays.size());
+  const double rays = static_cast<double>(f.embree->rays());
+  state.counters["blocked"] = rays == 0 ? 0.0 : static_cast<double>(blocked) / rays;
+  state.counters["Mrays/s"] = seconds > 0 ? rays * state.iterations() / seconds * 1e-6 : 0.0;
+  state.counters["rays/frame"] = rays;
   // Equal up to pixels whose light test or horizon test rounds differently on the CPU.
   state.counters["renderer rays/frame"] = static_cast<double>(f.rendererRays);
   state.SetLabel(std::string(state.range(2) ? "alpha-tested" : "opaque") + ", " + label);
@@ -156,19 +144,11 @@ void report(benchmark::State& state, const EmbreeFixture& f, double seconds, con
 
 void BM_EmbreeOneRay(benchmark::State& state) {
   EmbreeFixture f = embreeFixture(state);
-  reference::ShadowRayState rayState;
-  reference::QueryContext context(reference::Query::Shadow, &rayState);
   double seconds = 0.0;
   size_t blocked = 0;
   for (auto _ : state) {
-    blocked = 0;
     auto start = std::chrono::steady_clock::now();
-    for (const RTCRay& r : f.rays) {
-      RTCRay ray = r;  // an occluded query overwrites tfar
-      rayState = reference::ShadowRayState{};
-      rtcOccluded1(f.embree->handle(), &context.rtc, &ray);
-      blocked += ray.tfar == -std::numeric_limits<float>::infinity() ? 1 : 0;  // Embree's "occluded"
-    }
+    blocked = f.embree->traceOneByOne();
     double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.SetIterationTime(t);
     seconds += t;
@@ -178,43 +158,16 @@ void BM_EmbreeOneRay(benchmark::State& state) {
 
 void BM_EmbreePacket16(benchmark::State& state) {
   EmbreeFixture f = embreeFixture(state);
-  // Packets of 16 consecutive rays: neighbouring pixels of a row, as coherent as the rays allow.
-  std::vector<RTCRay16> packets((f.rays.size() + 15) / 16);
-  std::vector<std::array<int, 16>> valid(packets.size());
-  for (size_t i = 0; i < packets.size(); ++i) {
-    for (uint32_t lane = 0; lane < 16; ++lane) {
-      const size_t k = i * 16 + lane;
-      valid[i][lane] = k < f.rays.size() ? -1 : 0;
-      const RTCRay& r = k < f.rays.size() ? f.rays[k] : f.rays[0];
-      RTCRay16& p = packets[i];
-      p.org_x[lane] = r.org_x, p.org_y[lane] = r.org_y, p.org_z[lane] = r.org_z;
-      p.dir_x[lane] = r.dir_x, p.dir_y[lane] = r.dir_y, p.dir_z[lane] = r.dir_z;
-      p.tnear[lane] = r.tnear, p.tfar[lane] = r.tfar, p.mask[lane] = r.mask;
-      p.id[lane] = lane, p.flags[lane] = 0, p.time[lane] = 0.0f;
-    }
-  }
-  reference::ShadowRayState states[16];
   double seconds = 0.0;
-  size_t blocked = 0;
   for (auto _ : state) {
-    std::vector<RTCRay16> work = packets;  // copied outside the timed part: occluded queries write tfar
+    f.embree->resetPackets();  // outside the timed part: occluded queries write tfar
     auto start = std::chrono::steady_clock::now();
-    reference::QueryContext context(reference::Query::Shadow, states);
-    for (size_t i = 0; i < work.size(); ++i) {
-      for (reference::ShadowRayState& st : states) st = reference::ShadowRayState{};
-      rtcOccluded16(valid[i].data(), f.embree->handle(), &context.rtc, &work[i]);
-    }
+    f.embree->tracePackets16();
     double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.SetIterationTime(t);
     seconds += t;
-    blocked = 0;
-    for (size_t i = 0; i < work.size(); ++i) {
-      for (uint32_t lane = 0; lane < 16; ++lane) {
-        if (valid[i][lane] && work[i].tfar[lane] == -std::numeric_limits<float>::infinity()) ++blocked;
-      }
-    }
   }
-  report(state, f, seconds, "Embree rtcOccluded16, 1 thread", blocked);
+  report(state, f, seconds, "Embree rtcOccluded16, 1 thread", f.embree->blockedInPackets());
 }
 
 // The same grid for the three: scene (ground cells per side: 2k and 131k triangles, plus 16 posts; 0:

@@ -1,6 +1,6 @@
 #pragma once
 // Every VkResult goes through check(): a failure becomes a RenderError that says what was being done.
-#include "shadowbench/renderer/renderer.h"
+#include "shadowbench/renderer/device_info.h"
 
 #include <vulkan/vulkan.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The Vulkan instance and the one logical device the renderer uses: device choice, the ray-tracing
 // extensions and features it needs, the validation layer's message counter, a queue and a command pool.
-#include "shadowbench/renderer/renderer.h"
+#include "shadowbench/renderer/device_info.h"
 #include "vk/check.h"
 
 #include <atomic>

@@ -4,6 +4,8 @@
 // instance count fits.
 #include "vk/buffers.h"
 
+#include <glm/glm.hpp>
+
 #include <vector>
 
 namespace sb::vk {
