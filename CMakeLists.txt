@@ -47,11 +47,13 @@ include(GoogleTest)
 # Where tests find the repository's suites and assets without depending on the working directory.
 set(SHADOWBENCH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(vocabulary)
 add_subdirectory(scene)
 add_subdirectory(image)
 add_subdirectory(reference)
 add_subdirectory(renderer)
 add_subdirectory(harness)
 add_subdirectory(reports)
+add_subdirectory(cli)
 add_subdirectory(suites)
 add_subdirectory(tests)

@@ -5,7 +5,7 @@
 
 #include "shadowbench/harness/baseline_store.h"
 #include "shadowbench/reports/report_read.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <fnmatch.h>
 

@@ -1,17 +1,12 @@
 #pragma once
 // Each subcommand registers its options on the app and returns the exit code when run.
+#include "shadowbench/vocabulary/exit_codes.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
 
 namespace sb::cli {
-
-// Exit codes, documented in docs/exit-codes.md.
-constexpr int kExitOk = 0;
-constexpr int kExitGateFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitScenarioError = 3;
-constexpr int kExitInconclusive = 4;
 
 struct Command {
   CLI::App* sub;

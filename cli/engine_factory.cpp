@@ -12,27 +12,6 @@ namespace sb::cli {
 
 namespace {
 
-void addLightChannels(ChannelImage& img, const std::string& prefix, size_t light, const std::vector<float>& values) {
-  img.add(prefix + "." + std::to_string(light)) = values;
-}
-
-const char* const kAxes[] = {".X", ".Y", ".Z"};
-
-void addVectorChannels(ChannelImage& img, const std::string& prefix, const std::vector<glm::vec3>& values) {
-  for (int a = 0; a < 3; ++a) {
-    std::vector<float>& c = img.add(prefix + kAxes[a]);
-    for (size_t p = 0; p < values.size(); ++p) c[p] = values[p][a];
-  }
-}
-
-std::vector<glm::vec3> vectorChannels(const ChannelImage& img, const std::string& prefix) {
-  const std::vector<float>* c[3];
-  for (int a = 0; a < 3; ++a) c[a] = &img.at(prefix + kAxes[a]);
-  std::vector<glm::vec3> out(img.pixelCount());
-  for (size_t p = 0; p < out.size(); ++p) out[p] = {(*c[0])[p], (*c[1])[p], (*c[2])[p]};
-  return out;
-}
-
 class VulkanEngine : public RendererEngine {
  public:
   explicit VulkanEngine(const EngineOptions& o) : mRenderer(RendererOptions{o.device, false}) {}
@@ -93,8 +72,8 @@ class EmbreeEngine : public ReferenceEngine {
 
   ReferenceFrame matchedReference(const Scenario& scenario, const Scene&, uint32_t frame,
                                   const ChannelImage& rendered) override {
-    reference::MatchedGBuffer g{rendered.width, rendered.height, rendered.at("coverage"), rendered.at("depth"),
-                                vectorChannels(rendered, "P"), vectorChannels(rendered, "N")};
+    reference::MatchedGBuffer g{rendered.width, rendered.height, rendered.at(kCoverageChannel), rendered.at(kDepthChannel),
+                                vectorChannels(rendered, VectorChannel::Position), vectorChannels(rendered, VectorChannel::Normal)};
     // One scene for all of a scenario's frames; only the latest scenario's is kept (they run in turn).
     const std::string key = reference::referenceKey(scenario);
     if (key != mRendererKey) mRenderer.reset(), mRendererKey = key;
@@ -114,18 +93,18 @@ class EmbreeEngine : public ReferenceEngine {
 ChannelImage frameChannels(const FrameResult& f) {
   ChannelImage img(f.width, f.height);
   for (size_t i = 0; i < f.lights.size(); ++i) {
-    addLightChannels(img, "V", i, f.lights[i].visibility);
-    addLightChannels(img, "hitT", i, f.lights[i].hitT);
-    addLightChannels(img, "rays", i, f.lights[i].rays);
-    if (!f.lights[i].denoised.empty()) addLightChannels(img, "denoised", i, f.lights[i].denoised);
+    img.add(channelName(LightChannel::Visibility, i)) = f.lights[i].visibility;
+    img.add(channelName(LightChannel::HitT, i)) = f.lights[i].hitT;
+    img.add(channelName(LightChannel::Rays, i)) = f.lights[i].rays;
+    if (!f.lights[i].denoised.empty()) img.add(channelName(LightChannel::Denoised, i)) = f.lights[i].denoised;
   }
-  img.add("coverage") = f.coverage;
-  img.add("depth") = f.depth;
-  addVectorChannels(img, "N", f.normal);
+  img.add(std::string(kCoverageChannel)) = f.coverage;
+  img.add(std::string(kDepthChannel)) = f.depth;
+  addVectorChannels(img, VectorChannel::Normal, f.normal);
   // Where the shadow rays started (before the offset): matched mode's reference starts there too.
-  addVectorChannels(img, "P", f.position);
-  std::vector<float>& mx = img.add("motion.X");
-  std::vector<float>& my = img.add("motion.Y");
+  addVectorChannels(img, VectorChannel::Position, f.position);
+  std::vector<float>& mx = img.add(channelName(VectorChannel::Motion, 0));
+  std::vector<float>& my = img.add(channelName(VectorChannel::Motion, 1));
   for (size_t p = 0; p < f.motion.size(); ++p) {
     mx[p] = f.motion[p].x;
     my[p] = f.motion[p].y;

@@ -21,10 +21,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     // CLI11 exits 0 for --help and --version; any other usage error is bad input.
-    return code == 0 ? 0 : sb::cli::kExitBadInput;
+    return code == 0 ? 0 : sb::kExitBadInput;
   }
   for (const sb::cli::Command& c : commands) {
     if (c.sub->parsed()) return c.run();
   }
-  return sb::cli::kExitBadInput;
+  return sb::kExitBadInput;
 }

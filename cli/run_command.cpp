@@ -63,7 +63,7 @@ class ConsoleAndReport : public ResultSink {
     for (const GateResult& g : r.gates)
       if (g.verdict != Verdict::Pass) std::cout << "      gate " << g.name << " " << toString(g.verdict) << ": " << g.reason << "\n";
     for (const ControlResult& c : r.controls)
-      if (c.verdict != "fails as expected") std::cout << "      control " << c.name << " " << c.verdict << (c.error.empty() ? "" : ": " + c.error) << "\n";
+      if (c.verdict != ControlVerdict::FailsAsExpected) std::cout << "      control " << c.name << " " << toString(c.verdict) << (c.error.empty() ? "" : ": " + c.error) << "\n";
     std::cout.flush();
     ScenarioResult withBaseline = r;
     try {

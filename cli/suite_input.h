@@ -1,7 +1,7 @@
 #pragma once
 // How every command reads its suite files and reports what is wrong with them: each diagnostic on
 // stderr as "error: FILE: PATH: MESSAGE", never just the first.
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/scene/scenario.h"
 
 #include <optional>

@@ -1,6 +1,5 @@
 # shadowbench::scene: the scenario model and everything both renderers read.
 add_library(shadowbench_scene
-  src/diagnostics.cpp
   src/math.cpp
   src/scene.cpp
   src/camera.cpp
@@ -18,7 +17,6 @@ add_library(shadowbench_scene
   src/lod.cpp
   # suite files
   src/json_reader.cpp
-  src/metric_catalogue.cpp
   src/parse_lights.cpp
   src/parse_geometry.cpp
   src/suite_parser.cpp
@@ -26,12 +24,11 @@ add_library(shadowbench_scene
   src/build_scene.cpp
   src/texture_io.cpp
   src/shadow_light.cpp
-  src/json_file.cpp
 )
 add_library(shadowbench::scene ALIAS shadowbench_scene)
 target_include_directories(shadowbench_scene PUBLIC include ${SHADOWBENCH_SOURCE_DIR}/shaders PRIVATE src)
 target_link_libraries(shadowbench_scene
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PUBLIC shadowbench::vocabulary glm::glm nlohmann_json::nlohmann_json
   PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO meshoptimizer::meshoptimizer)
 
 add_subdirectory(tests)

@@ -40,7 +40,7 @@ float blockerDistance(ivec2 pixel, uint planeBase) {
       ivec2 q = pixel + ivec2(dx, dy);
       if (q.x < 0 || q.y < 0 || q.x >= int(frame.width) || q.y >= int(frame.height)) continue;
       float t = hitT[planeBase + uint(q.y) * frame.width + uint(q.x)];
-      if (t < kRayInfinity) {
+      if (t < kNoBlocker) {
         sum += t;
         count += 1.0;
       }

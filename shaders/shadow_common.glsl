@@ -59,9 +59,9 @@ void shadowPixel(uvec2 pixel) {
   uint plane = pc.light * frame.width * frame.height + idx;
   vec4 nc = normals[idx];
   visibility[plane] = 0.0;
-  hitT[plane] = kRayInfinity;
+  hitT[plane] = kNoBlocker;
   rays[plane] = 0.0;
-  phase1[plane] = vec2(-1.0, kRayInfinity);
+  phase1[plane] = vec2(-1.0, kNoBlocker);
   if (nc.w == 0.0) {  // no surface: V = 0 by definition, nothing to trace
     positions[idx] = vec4(0.0);
     return;
@@ -78,7 +78,7 @@ void shadowPixel(uvec2 pixel) {
   vec3 origin = offsetRayOrigin(p, n, frame.normalOffset);
   uint seed = pixelSeed(pixel, frame.tileSize, frame.frameIndex, frame.seedFrameIndex, frame.seedBase);
   float sum = 0.0;
-  float nearest = kRayInfinity;
+  float nearest = kNoBlocker;
   uint traced = 0u;
   for (uint i = 0u; i < frame.raysPerPixel; ++i) {
     ShadowRay r = sampleLight(L, p, n, randomSquare(seed, i));
@@ -105,7 +105,7 @@ void shadowPixel(uvec2 pixel) {
   uint plane = pc.light * frame.width * frame.height + idx;
   vec2 self = phase1[plane];
   if (self.x < 0.0 || frame.adaptivePhase2Never != 0u) return;  // no surface, skipped, or forced off
-  float vMin = 1.0, vMax = 0.0, tMin = kRayInfinity, tMax = 0.0;
+  float vMin = 1.0, vMax = 0.0, tMin = kNoBlocker, tMax = 0.0;
   uint hits = 0u, samples = 0u;
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
@@ -117,7 +117,7 @@ void shadowPixel(uvec2 pixel) {
       ++samples;
       vMin = min(vMin, s.x);
       vMax = max(vMax, s.x);
-      if (s.y < kRayInfinity) {
+      if (s.y < kNoBlocker) {
         ++hits;
         tMin = min(tMin, s.y);
         tMax = max(tMax, s.y);

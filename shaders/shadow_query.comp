@@ -17,7 +17,7 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 ShadowPayload traceShadow(vec3 origin, vec3 direction, float tMax) {
   ShadowPayload p;
   p.visibility = 1.0;
-  p.hitT = kRayInfinity;
+  p.hitT = kNoBlocker;
   p.layerCount = 0u;
   rayQueryEXT q;
   // The pipeline's flags but SkipClosestHit (a ray query has no closest-hit shader): the first

@@ -1,7 +1,7 @@
 #include "shadowbench/harness/baseline_store.h"
 
-#include "shadowbench/scene/diagnostics.h"
-#include "shadowbench/scene/json_file.h"
+#include "shadowbench/vocabulary/diagnostics.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <fstream>
 #include <unistd.h>
@@ -87,14 +87,7 @@ std::optional<StoredBaseline> loadBaseline(const fs::path& dir, const std::strin
 void saveBaseline(const fs::path& dir, const std::string& suite, const std::string& scenario, const StoredBaseline& b) {
   fs::path path = baselineFile(dir, suite, scenario);
   fs::create_directories(path.parent_path());
-  fs::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << baselineJson(suite, scenario, b).dump(2) << "\n";
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
+  writeFileAtomically(path, baselineJson(suite, scenario, b).dump(2) + "\n");
 }
 
 }  // namespace sb

@@ -1,7 +1,7 @@
 #include "shadowbench/harness/gates.h"
 
 #include "shadowbench/harness/measure.h"
-#include "shadowbench/scene/metric_catalogue.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
 
 #include <cmath>
 #include <cstdio>
@@ -111,16 +111,6 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
   return out;
 }
 
-const char* toString(Status s) {
-  switch (s) {
-    case Status::Pass: return "pass";
-    case Status::Fail: return "fail";
-    case Status::Inconclusive: return "inconclusive";
-    case Status::Error: return "error";
-  }
-  return "?";
-}
-
 Status scenarioStatus(const std::vector<GateResult>& gates, const std::vector<ControlResult>& controls) {
   bool failed = false, inconclusive = false;
   for (const GateResult& g : gates) {
@@ -128,8 +118,8 @@ Status scenarioStatus(const std::vector<GateResult>& gates, const std::vector<Co
     inconclusive |= g.verdict == Verdict::Inconclusive;
   }
   for (const ControlResult& c : controls) {
-    failed |= c.verdict == "passed" || c.verdict == "error";
-    inconclusive |= c.verdict == "inconclusive";
+    failed |= c.verdict == ControlVerdict::Passed || c.verdict == ControlVerdict::Error;
+    inconclusive |= c.verdict == ControlVerdict::Inconclusive;
   }
   return failed ? Status::Fail : inconclusive ? Status::Inconclusive : Status::Pass;
 }

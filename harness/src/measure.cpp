@@ -4,6 +4,7 @@
 #include "shadowbench/harness/lag.h"
 #include "shadowbench/harness/reprojection.h"
 #include "shadowbench/harness/temporal_metrics.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,19 +13,23 @@ namespace sb {
 
 namespace {
 
-constexpr Region kRegions[] = {Region::All, Region::Lit, Region::Umbra, Region::Penumbra, Region::DepthEdge};
+const std::vector<Region> kRegions = [] {
+  std::vector<Region> all;
+  for (const auto& e : regionNames()) all.push_back(e.value);
+  return all;
+}();
 
 std::string lightSuffix(uint32_t light) { return "/light" + std::to_string(light); }
 
 // The renderer's channel for a buffer, or null when it wrote none.
 const std::vector<float>* bufferChannel(const ChannelImage& img, BufferName b, uint32_t light) {
   switch (b) {
-    case BufferName::Visibility: return img.find("V." + std::to_string(light));
-    case BufferName::Denoised: return img.find("denoised." + std::to_string(light));
-    case BufferName::Final: return nullptr;  // colour has no reference to compare with yet
-    case BufferName::Accumulated: return nullptr;  // not a frame's buffer: see accumulatedMetrics
+    // Final has no writer yet (the parser refuses gates on it); accumulated is not a frame's buffer
+    // (see accumulatedMetrics).
+    case BufferName::Final:
+    case BufferName::Accumulated: return nullptr;
+    default: return img.find(channelName(*sb::bufferChannel(b), light));
   }
-  return nullptr;
 }
 
 // The regions of this scenario: its reference's depths are NDC depths of its camera.
@@ -58,8 +63,6 @@ void accumulate(MetricMap& out, const std::string& key, const std::vector<Metric
 }
 
 void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
-  static const char* kImageNames[] = {"rmse", "psnr", "mean_abs_error", "max_abs_error", "over_tolerance_share", "worst_tile_rmse",
-                                      "flip_mean", "flip_median", "flip_q1", "flip_q3", "flip_max"};
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
       std::map<std::string, std::vector<MetricValue>> perFrame;  // key -> one value per referenced frame
@@ -67,7 +70,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
       for (const auto& [k, ref] : m.references) {
         if (k >= m.frames.size()) continue;
         const std::vector<float>* test = bufferChannel(m.frames[k].buffers, buffer, light);
-        const std::vector<float>* refV = ref.buffers.find("V." + std::to_string(light));
+        const std::vector<float>* refV = ref.buffers.find(channelName(LightChannel::Visibility, light));
         if (!test || !refV) {
           wrote = false;
           break;
@@ -75,7 +78,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
         // FLIP's error map is one per frame; the regions only choose which pixels are pooled.
         std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.flip);
         for (Region region : kRegions) {
-          RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
+          RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
           for (auto& [name, value] : imageMetrics(*test, *refV, mask, s.width, s.height, o.image))
             perFrame[metricKey(name, buffer, region, light)].push_back(value);
           for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip)) {
@@ -87,14 +90,14 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
       if (!wrote) {
         if (buffer != BufferName::Visibility) continue;
         for (Region region : kRegions)
-          for (const char* name : kImageNames)
-            out[metricKey(name, buffer, region, light)] = MetricValue::none("the renderer or the reference wrote no visibility for this light");
+          for (const MetricInfo& info : metricCatalogue())
+            if (info.kind == MetricKind::Image)
+              out[metricKey(info.name, buffer, region, light)] = MetricValue::none("the renderer or the reference wrote no visibility for this light");
         continue;
       }
       for (auto& [key, values] : perFrame) {
-        std::string name = key.substr(0, key.find('/'));
-        bool isMax = name == "max_abs_error" || name == "worst_tile_rmse" || name == "flip_max";
-        accumulate(out, key, values, isMax);
+        const MetricInfo* info = findMetric(key.substr(0, key.find('/')));
+        accumulate(out, key, values, info && info->aggregation == Aggregation::MaxOverFrames);
       }
     }
   }
@@ -108,7 +111,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
   const ReferenceFrame& ref = m.references.begin()->second;
   bool still = stillScenario(s);
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
-    std::string channel = "V." + std::to_string(light);
+    std::string channel = channelName(LightChannel::Visibility, light);
     const std::vector<float>* refV = ref.buffers.find(channel);
     std::vector<double> sum;
     size_t frames = 0;
@@ -131,7 +134,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / static_cast<double>(frames));
     std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(mean, s.width, s.height), o.flip);
     for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, ref.buffers.at("coverage"), ref.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
+      RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
       for (auto& [name, value] : imageMetrics(mean, *refV, mask, s.width, s.height, o.image))
         out[metricKey(name, BufferName::Accumulated, region, light)] = value;
       for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip))
@@ -145,17 +148,17 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
   const ReferenceFrame& first = m.references.begin()->second;
   bool still = stillScenario(s);
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
-    const std::vector<float>* refV = first.buffers.find("V." + std::to_string(light));
+    const std::vector<float>* refV = first.buffers.find(channelName(LightChannel::Visibility, light));
     if (!refV) continue;
     for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, first.buffers.at("coverage"), first.buffers.at("depth"), s.width, s.height, regionOptions(s, o));
+      RegionMask mask = regionMask(region, *refV, first.buffers.at(kCoverageChannel), first.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
       std::vector<std::vector<float>> frames;
       for (const RenderedFrame& f : m.frames) {
         if (const auto* c = bufferChannel(f.buffers, BufferName::Visibility, light)) frames.push_back(*c);
       }
       std::vector<std::vector<float>> refFrames;
       for (const auto& [k, r] : m.references)
-        if (const auto* c = r.buffers.find("V." + std::to_string(light))) refFrames.push_back(*c);
+        if (const auto* c = r.buffers.find(channelName(LightChannel::Visibility, light))) refFrames.push_back(*c);
       TemporalStats renderer = temporalStats(frames, mask);
       TemporalStats reference;
       if (refFrames.size() >= 2) {
@@ -180,14 +183,14 @@ void lag(const Scenario& s, const Measurements& m, MetricMap& out) {
       continue;
     }
     std::vector<std::vector<float>> rendered, truth, coverage;
-    std::string channel = "V." + std::to_string(light);
+    std::string channel = channelName(LightChannel::Visibility, light);
     for (uint32_t k = 0; k < m.frames.size(); ++k) {
       auto ref = m.references.find(k);
       const std::vector<float>* v = m.frames[k].buffers.find(channel);
       if (ref == m.references.end() || !v || !ref->second.buffers.find(channel)) break;
       rendered.push_back(*v);
       truth.push_back(ref->second.buffers.at(channel));
-      coverage.push_back(ref->second.buffers.at("coverage"));
+      coverage.push_back(ref->second.buffers.at(kCoverageChannel));
     }
     if (rendered.size() < m.frames.size()) {
       out[key] = MetricValue::none("lag needs a reference at every timed frame (reference.frames)");
@@ -211,11 +214,12 @@ void reprojected(const Scenario& s, const Measurements& m, MetricMap& out) {
     auto cur = m.references.find(k), prev = m.references.find(k - 1);
     if (cur == m.references.end() || prev == m.references.end()) return none("reprojection needs a reference at every timed frame");
     const ChannelImage& f = m.frames[k].buffers;
-    const std::vector<float>* mx = f.find("motion.X");
-    const std::vector<float>* my = f.find("motion.Y");
+    const std::vector<float>* mx = f.find(channelName(VectorChannel::Motion, 0));
+    const std::vector<float>* my = f.find(channelName(VectorChannel::Motion, 1));
     if (!mx || !my) return none("the renderer wrote no motion vectors (motion.X, motion.Y)");
     auto surface = [](const ChannelImage& r) {
-      return SurfaceFrame{r.find("P.X"), r.find("P.Y"), r.find("P.Z"), r.find("coverage")};
+      return SurfaceFrame{r.find(channelName(VectorChannel::Position, 0)), r.find(channelName(VectorChannel::Position, 1)),
+                          r.find(channelName(VectorChannel::Position, 2)), r.find(kCoverageChannel)};
     };
     SurfaceFrame a = surface(cur->second.buffers), b = surface(prev->second.buffers);
     if (!a.px || !a.py || !a.pz || !a.coverage || !b.px || !b.py || !b.pz || !b.coverage)
@@ -223,7 +227,7 @@ void reprojected(const Scenario& s, const Measurements& m, MetricMap& out) {
     maps[k] = reprojectionMap(a, b, *mx, *my, s.width, s.height);
   }
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
-    std::string channel = "V." + std::to_string(light);
+    std::string channel = channelName(LightChannel::Visibility, light);
     std::vector<std::vector<float>> rendered, truth;
     for (uint32_t k = 0; k < m.frames.size(); ++k) {
       const std::vector<float>* v = m.frames[k].buffers.find(channel);
@@ -262,7 +266,7 @@ void costs(const Scenario& s, const Measurements& m, MetricMap& out) {
     double raySum = 0.0;
     size_t casting = 0;
     for (uint32_t light = 0; light < s.lights.size(); ++light) {
-      if (const auto* r = last.buffers.find("rays." + std::to_string(light))) {
+      if (const auto* r = last.buffers.find(channelName(LightChannel::Rays, light))) {
         for (float v : *r) {
           if (v > 0.0f) {
             raySum += v;
@@ -281,8 +285,8 @@ void referenceNoise(const Scenario& s, const Measurements& m, MetricMap& out) {
     double sum = 0.0;
     size_t n = 0;
     for (const auto& [k, r] : m.references) {
-      const std::vector<float>* se = r.buffers.find("V_stderr." + std::to_string(light));
-      const std::vector<float>& cov = r.buffers.at("coverage");
+      const std::vector<float>* se = r.buffers.find(channelName(LightChannel::StdError, light));
+      const std::vector<float>& cov = r.buffers.at(kCoverageChannel);
       if (!se) continue;
       for (size_t i = 0; i < se->size(); ++i) {
         if (cov[i] > 0.5f) {

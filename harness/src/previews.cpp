@@ -40,7 +40,8 @@ std::vector<float> temporalStd(const std::vector<std::vector<float>>& frames, si
 std::string previewChannel(const Scenario& s, const RenderedFrame& f) {
   const bool gatedOnDenoised =
       std::any_of(s.gates.begin(), s.gates.end(), [](const GateSpec& g) { return g.buffer == BufferName::Denoised; });
-  return gatedOnDenoised && f.buffers.find("denoised.0") ? "denoised.0" : "V.0";
+  const std::string denoised = channelName(LightChannel::Denoised, 0);
+  return gatedOnDenoised && f.buffers.find(denoised) ? denoised : channelName(LightChannel::Visibility, 0);
 }
 
 }  // namespace
@@ -56,7 +57,7 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
   if (k >= m.frames.size()) return;
   const std::string channel = previewChannel(s, m.frames[k]);
   const std::vector<float>* test = m.frames[k].buffers.find(channel);
-  const std::vector<float>* truth = ref.buffers.find("V.0");
+  const std::vector<float>* truth = ref.buffers.find(channelName(LightChannel::Visibility, 0));
   if (!test || !truth) return;
   fs::path rel = fs::path(suite.name) / s.name;
   fs::create_directories(o.outDir / rel);

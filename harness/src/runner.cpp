@@ -4,6 +4,7 @@
 #include "render_frames.h"
 
 #include "shadowbench/scene/build_scene.h"
+#include "shadowbench/vocabulary/exit_codes.h"
 
 #include <fnmatch.h>
 
@@ -30,7 +31,7 @@ std::vector<GateSpec> controlGates(const Scenario& s, const ControlSpec& c) {
 ControlResult runControl(const Scenario& s, const ControlSpec& c, const BaselineScenario& healthy, RendererEngine& renderer,
                          ReferenceEngine& reference, const RunOptions& o, const Deadline& deadline,
                          std::map<std::string, double>& seconds) {
-  ControlResult r{c.name, c.description, {}, "error", {}};
+  ControlResult r{c.name, c.description, {}, ControlVerdict::Error, {}};
   try {
     const Scenario& patched = *c.scenario;
     Scene scene = buildScene(patched);
@@ -48,8 +49,8 @@ ControlResult runControl(const Scenario& s, const ControlSpec& c, const Baseline
         anyFail |= g.verdict == Verdict::Fail;
         anyInconclusive |= g.verdict == Verdict::Inconclusive;
       }
-      r.verdict = anyFail ? "fails as expected" : anyInconclusive ? "inconclusive" : "passed";
-      if (r.verdict != "inconclusive" || attempt >= o.maxReruns) break;
+      r.verdict = anyFail ? ControlVerdict::FailsAsExpected : anyInconclusive ? ControlVerdict::Inconclusive : ControlVerdict::Passed;
+      if (r.verdict != ControlVerdict::Inconclusive || attempt >= o.maxReruns) break;
       frames *= 2;
     }
   } catch (const std::exception& e) {
@@ -195,10 +196,10 @@ int exitCodeFor(const std::vector<ScenarioResult>& results) {
     errored |= r.status == Status::Error;
     inconclusive |= r.status == Status::Inconclusive;
   }
-  if (failed) return 1;
-  if (errored) return 3;
-  if (inconclusive) return 4;
-  return 0;
+  if (failed) return kExitGateFailed;
+  if (errored) return kExitScenarioError;
+  if (inconclusive) return kExitInconclusive;
+  return kExitOk;
 }
 
 }  // namespace sb

@@ -84,16 +84,6 @@ TestResult kolmogorovSmirnov(const std::vector<double>& a, const std::vector<dou
   return {d, kolmogorovTail((ne + 0.12 + 0.11 / ne) * d)};
 }
 
-const char* toString(Verdict v) {
-  switch (v) {
-    case Verdict::Pass: return "pass";
-    case Verdict::Fail: return "fail";
-    case Verdict::Inconclusive: return "inconclusive";
-    case Verdict::Skipped: return "skipped";
-  }
-  return "?";
-}
-
 CostComparison compareCosts(const std::vector<double>& baseline, const std::vector<double>& run, const CostOptions& o) {
   CostComparison c;
   char buf[256];

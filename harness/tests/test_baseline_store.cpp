@@ -1,5 +1,5 @@
 #include "shadowbench/harness/baseline_store.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <gtest/gtest.h>
 

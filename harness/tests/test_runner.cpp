@@ -36,7 +36,7 @@ TEST(Runner, HealthyScenarioPassesWhileItsControlFails) {
   const ScenarioResult& res = sum.results[0];
   EXPECT_EQ(res.status, Status::Pass) << res.error;
   ASSERT_EQ(res.controls.size(), 1u);
-  EXPECT_EQ(res.controls[0].verdict, "fails as expected");
+  EXPECT_EQ(res.controls[0].verdict, ControlVerdict::FailsAsExpected);
   EXPECT_EQ(res.controls[0].gates.size(), 1u);  // only the gate it names
   EXPECT_EQ(res.controls[0].gates[0].verdict, Verdict::Fail);
   EXPECT_EQ(*res.metrics.at("rmse/visibility/all/light0").value, 0.0);
@@ -51,7 +51,7 @@ TEST(Runner, AControlThatPassesMeansTheGateLostItsPower) {
   Suite s = suite(std::string(R"({"name": "weak", "description": "d", )") + kFlickerGates + R"(,
     "known_bad": [{"name": "harmless", "description": "changes nothing the gates see", "set": {"renderer": {"tile_size": 4}}}]})");
   RunSummary sum = run({s}, r);
-  EXPECT_EQ(sum.results[0].controls[0].verdict, "passed");
+  EXPECT_EQ(sum.results[0].controls[0].verdict, ControlVerdict::Passed);
   EXPECT_EQ(sum.results[0].status, Status::Fail);
   EXPECT_EQ(sum.exitCode, 1);
 }
@@ -153,7 +153,7 @@ TEST(Runner, CostGateAgainstABaselineCatchesAKnownDelay) {
   EXPECT_EQ(first.results[0].status, Status::Pass);
   EXPECT_EQ(r.frames - before, (1 + 20 + 1) + (1 + 20));  // no rerun with more frames
   // The control is still judged against this run's healthy scenario.
-  EXPECT_EQ(first.results[0].controls[0].verdict, "fails as expected");
+  EXPECT_EQ(first.results[0].controls[0].verdict, ControlVerdict::FailsAsExpected);
   EXPECT_EQ(first.exitCode, 0);
   BaselineScenario base;
   for (int i = 0; i < 20; ++i) base.passes["shadows"].samplesMs.push_back(1.0 + 0.01 * (i % 5));
@@ -161,7 +161,7 @@ TEST(Runner, CostGateAgainstABaselineCatchesAKnownDelay) {
   RunSummary sum = run({s}, r, {}, [&](const std::string&, const std::string&) { return std::optional(base); });
   EXPECT_EQ(sum.results[0].gates[0].verdict, Verdict::Pass) << sum.results[0].gates[0].reason;
   // The control is judged against this run's healthy scenario: 2 ms more fails the cost gate.
-  EXPECT_EQ(sum.results[0].controls[0].verdict, "fails as expected") << sum.results[0].controls[0].gates[0].reason;
+  EXPECT_EQ(sum.results[0].controls[0].verdict, ControlVerdict::FailsAsExpected) << sum.results[0].controls[0].gates[0].reason;
   EXPECT_EQ(sum.exitCode, 0);
 }
 

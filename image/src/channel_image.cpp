@@ -32,4 +32,19 @@ std::vector<float>& ChannelImage::at(std::string_view name) {
   return const_cast<std::vector<float>&>(static_cast<const ChannelImage&>(*this).at(name));
 }
 
+void addVectorChannels(ChannelImage& image, VectorChannel c, const std::vector<glm::vec3>& values) {
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<float>& out = image.add(channelName(c, axis));
+    for (size_t p = 0; p < values.size(); ++p) out[p] = values[p][axis];
+  }
+}
+
+std::vector<glm::vec3> vectorChannels(const ChannelImage& image, VectorChannel c) {
+  const std::vector<float>* axes[3];
+  for (int axis = 0; axis < 3; ++axis) axes[axis] = &image.at(channelName(c, axis));
+  std::vector<glm::vec3> out(image.pixelCount());
+  for (size_t p = 0; p < out.size(); ++p) out[p] = {(*axes[0])[p], (*axes[1])[p], (*axes[2])[p]};
+  return out;
+}
+
 }  // namespace sb

@@ -1,7 +1,8 @@
 // Multi-channel OpenEXR through the OpenEXR library itself (OpenImageIO would do, but this keeps the
 // channel names exactly as given).
 #include "shadowbench/image/channel_image.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -9,8 +10,6 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 
-#include <system_error>
-#include <unistd.h>
 
 namespace sb {
 
@@ -18,30 +17,25 @@ namespace fs = std::filesystem;
 
 void writeExr(const fs::path& file, const ChannelImage& image) {
   if (image.width == 0 || image.height == 0) throw std::runtime_error(file.string() + ": cannot write an empty image");
-  fs::path tmp = file;
-  tmp += ".tmp." + std::to_string(::getpid());
   try {
-    Imf::Header header(static_cast<int>(image.width), static_cast<int>(image.height));
-    header.compression() = Imf::ZIP_COMPRESSION;
-    Imf::FrameBuffer fb;
-    const size_t stride = sizeof(float) * image.width;
-    for (size_t c = 0; c < image.names.size(); ++c) {
-      if (image.channels[c].size() != image.pixelCount()) {
-        throw std::runtime_error("channel \"" + image.names[c] + "\" has the wrong number of pixels");
+    writeFileAtomically(file, [&](const fs::path& tmp) {
+      Imf::Header header(static_cast<int>(image.width), static_cast<int>(image.height));
+      header.compression() = Imf::ZIP_COMPRESSION;
+      Imf::FrameBuffer fb;
+      const size_t stride = sizeof(float) * image.width;
+      for (size_t c = 0; c < image.names.size(); ++c) {
+        if (image.channels[c].size() != image.pixelCount()) {
+          throw std::runtime_error("channel \"" + image.names[c] + "\" has the wrong number of pixels");
+        }
+        header.channels().insert(image.names[c], Imf::Channel(Imf::FLOAT));
+        fb.insert(image.names[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.channels[c].data())),
+                                             sizeof(float), stride));
       }
-      header.channels().insert(image.names[c], Imf::Channel(Imf::FLOAT));
-      fb.insert(image.names[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.channels[c].data())),
-                                           sizeof(float), stride));
-    }
-    {
       Imf::OutputFile out(tmp.c_str(), header);
       out.setFrameBuffer(fb);
       out.writePixels(static_cast<int>(image.height));
-    }
-    fs::rename(tmp, file);
+    });
   } catch (const std::exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     throw std::runtime_error(file.string() + ": cannot write OpenEXR: " + e.what());
   }
 }

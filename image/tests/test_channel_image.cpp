@@ -1,5 +1,5 @@
 #include "shadowbench/image/channel_image.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 
 #include "content_hash.h"
 
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/scene/suite_parser.h"
 
 #include <cstring>

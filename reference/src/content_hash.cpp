@@ -1,6 +1,6 @@
 #include "content_hash.h"
 
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <OpenImageIO/hash.h>
 

@@ -131,8 +131,5 @@ std::vector<uint32_t> referenceFrames(const Scenario& scenario) {
   return all;
 }
 
-std::string visibilityChannel(size_t light) { return "V." + std::to_string(light); }
-std::string stdErrorChannel(size_t light) { return "V_stderr." + std::to_string(light); }
-std::string hitTChannel(size_t light) { return "hitT." + std::to_string(light); }
 
 }  // namespace sb::reference

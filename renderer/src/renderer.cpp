@@ -75,8 +75,8 @@ struct Renderer::Impl {
         timer(device, kMaxTimedPasses),
         sceneBuffers(device),
         accel(device),
-        gbufferJittered(device, descriptors, "gbuffer", shared::kCameraJittered),
-        gbufferUnjittered(device, descriptors, "gbuffer_unjittered", shared::kCameraUnjittered),
+        gbufferJittered(device, descriptors, Pass::Gbuffer, shared::kCameraJittered),
+        gbufferUnjittered(device, descriptors, Pass::GbufferUnjittered, shared::kCameraUnjittered),
         shadows(device, descriptors, shadowTracing(o)) {}
 
   vk::Instance instance;
@@ -193,8 +193,9 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
     std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
     out.passMs[pass] += ms;
   }
-  out.counters.blasBuildMs = out.passMs.count("blas") ? out.passMs["blas"] : 0.0;
-  out.counters.tlasBuildMs = out.passMs.count("tlas") ? out.passMs["tlas"] : 0.0;
+  const std::string blas(toString(Pass::Blas)), tlas(toString(Pass::Tlas));
+  out.counters.blasBuildMs = out.passMs.count(blas) ? out.passMs[blas] : 0.0;
+  out.counters.tlasBuildMs = out.passMs.count(tlas) ? out.passMs[tlas] : 0.0;
   readBack(s, shading, denoising, out);
   if (!haveTlas || lightTypes.empty()) {
     for (auto& l : out.lights) std::fill(l.visibility.begin(), l.visibility.end(), 0.0f);

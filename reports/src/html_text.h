@@ -48,10 +48,13 @@ inline const char* verdictClass(Verdict v) {
 // The CSS class and the words for a control's verdict, from the suite's point of view: a control
 // that fails its gates is the gate working (pass); one that passes is a failure of the suite.
 inline std::pair<const char*, std::string> controlBadge(const ControlResult& c) {
-  if (c.verdict == "fails as expected") return {"pass", "fails as it should"};
-  if (c.verdict == "passed") return {"fail", "passed: gate lost its power"};
-  if (c.verdict == "error") return {"error", "error"};
-  return {"inconclusive", c.verdict};
+  switch (c.verdict) {
+    case ControlVerdict::FailsAsExpected: return {"pass", "fails as it should"};
+    case ControlVerdict::Passed: return {"fail", "passed: gate lost its power"};
+    case ControlVerdict::Error: return {"error", "error"};
+    case ControlVerdict::Inconclusive: break;
+  }
+  return {"inconclusive", toString(c.verdict)};
 }
 
 // An id for an HTML anchor from a suite and scenario name.

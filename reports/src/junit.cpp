@@ -79,13 +79,13 @@ std::string junitXml(const std::vector<ScenarioResult>& results) {
     for (const GateResult& g : r.gates) cases.push_back(gateCase(cls, "gate ", g));
     for (const ControlResult& k : r.controls) {
       Case c{cls, "control " + k.name, 0.0, "", "", ""};
-      if (k.verdict == "passed") {
+      if (k.verdict == ControlVerdict::Passed) {
         c.kind = "failure";
         c.message = "control " + k.name + " passed its gates: the gate lost its power (" + k.description + ")";
-      } else if (k.verdict == "error") {
+      } else if (k.verdict == ControlVerdict::Error) {
         c.kind = "error";
         c.message = k.error;
-      } else if (k.verdict == "inconclusive") {
+      } else if (k.verdict == ControlVerdict::Inconclusive) {
         c.kind = "skipped";
         c.message = "control inconclusive";
       }

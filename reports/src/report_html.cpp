@@ -98,7 +98,7 @@ std::string rerunCommand(const ScenarioResult& r, const HtmlOptions& o) {
 }
 
 std::string blessCommand(const ScenarioResult& r, const HtmlOptions& o) {
-  // --why is required by bless (harness/cli/bless_command.cpp): the reason is recorded with the baseline.
+  // --why is required by bless (cli/bless_command.cpp): the reason is recorded with the baseline.
   return o.program + " bless " + html::shellWord(o.runDir) + " --scenario " + html::shellWord(r.name) +
          (o.baselineDir.empty() ? "" : " --baseline " + html::shellWord(o.baselineDir)) + " --why 'REASON'";
 }

@@ -54,7 +54,7 @@ Json scenarioJson(const ScenarioResult& r) {
   for (const ControlResult& c : r.controls) {
     Json cg = Json::array();
     for (const GateResult& g : c.gates) cg.push_back(gateJson(g));
-    Json cj{{"name", c.name}, {"description", c.description}, {"expected", "fail"}, {"verdict", c.verdict}, {"gates", cg}};
+    Json cj{{"name", c.name}, {"description", c.description}, {"expected", "fail"}, {"verdict", toString(c.verdict)}, {"gates", cg}};
     if (!c.error.empty()) cj["error"] = c.error;
     controls.push_back(cj);
   }
@@ -97,18 +97,6 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
             {"harness_seconds", seconds}};
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
               {"exit_code", exitCodeFor(results)}};
-}
-
-void writeFileAtomically(const fs::path& file, const std::string& text) {
-  fs::path tmp = file;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(file.string() + ": cannot write");
-  }
-  fs::rename(tmp, file);
 }
 
 std::string utcNow() {

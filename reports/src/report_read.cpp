@@ -1,7 +1,7 @@
 #include "shadowbench/reports/report_read.h"
 
-#include "shadowbench/scene/diagnostics.h"
-#include "shadowbench/scene/json_file.h"
+#include "shadowbench/vocabulary/diagnostics.h"
+#include "shadowbench/vocabulary/files.h"
 
 
 namespace sb {

@@ -13,13 +13,10 @@ namespace {
 using html::esc;
 using html::num;
 
-// The renderer's passes in pipeline order (docs/metrics.md, and the names the renderer reports);
-// others follow alphabetically.
+// The renderer's passes in pipeline order (the vocabulary's order); others follow alphabetically.
 int passOrder(const std::string& name) {
-  static const char* kOrder[] = {"vertex_transform", "blas", "tlas", "depth", "gbuffer", "gbuffer_unjittered", "shadow_maps", "shadows", "adaptive", "denoise", "composite"};
-  for (int i = 0; i < static_cast<int>(std::size(kOrder)); ++i)
-    if (name == kOrder[i]) return i;
-  return static_cast<int>(std::size(kOrder));
+  const std::optional<Pass> p = findPass(name);
+  return p ? static_cast<int>(*p) : static_cast<int>(passTable().size());
 }
 
 // Colour-blind-safe series colours (Okabe and Ito).

@@ -25,7 +25,7 @@ inline std::vector<ScenarioResult> sampleResults() {
   pass.controls.push_back({"jittered-depth", "origins jitter",
                            {{"flicker", "temporal_std_excess/visibility/all/light0", "<=", 0.01, MetricValue::of(0.04), Verdict::Fail,
                              "temporal_std_excess/visibility/all/light0 = 0.04, not <= 0.01"}},
-                           "fails as expected", ""});
+                           ControlVerdict::FailsAsExpected, ""});
   pass.images["renderer"] = "smoke/jitter-flicker/renderer.png";
   pass.images["reference"] = "smoke/jitter-flicker/reference.png";
   pass.images["flip"] = "smoke/jitter-flicker/flip.png";
@@ -45,7 +45,7 @@ inline std::vector<ScenarioResult> sampleResults() {
   ScenarioResult weak = pass;
   weak.name = "weak-control";
   weak.status = Status::Fail;
-  weak.controls[0].verdict = "passed";
+  weak.controls[0].verdict = ControlVerdict::Passed;
   weak.controls[0].gates[0].verdict = Verdict::Pass;
   weak.baseline.reset();
   weak.curves.clear();

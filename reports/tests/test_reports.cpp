@@ -79,7 +79,7 @@ TEST(Junit, OneCasePerScenarioGateAndControlWithFailuresExplained) {
 }  // namespace sb
 
 #include "shadowbench/reports/report_read.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 namespace sb {
 namespace {

@@ -1,7 +1,7 @@
 #include "shadowbench/scene/build_scene.h"
 
 #include "shadowbench/scene/animations.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/scene/gltf.h"
 #include "shadowbench/scene/lod.h"
 #include "shadowbench/scene/texture_io.h"

@@ -2,7 +2,7 @@
 // hierarchy, skins and clips.
 #include "gltf_animation.h"
 
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <glm/gtc/type_ptr.hpp>
 

@@ -8,7 +8,7 @@
 #include "shadowbench/scene/gltf.h"
 
 #include "gltf_animation.h"
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include "shadowbench/scene/texture_io.h"
 #include <nlohmann/json.hpp>

@@ -5,7 +5,8 @@
 // defaults. Objects merge key by key down the layers; any other value comes from the top layer that
 // has it. Each error names the path of the layer that supplied the offending value, so a mistake in
 // `defaults` is reported there and not once per scenario.
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
+#include "shadowbench/vocabulary/names.h"
 #include "shadowbench/scene/math.h"
 
 #include <nlohmann/json.hpp>
@@ -52,11 +53,7 @@ std::string describe(const Json& v);  // a short rendering of a value for messag
 glm::vec3 unitLength(glm::vec3 v);
 glm::vec3 orthogonalTo(glm::vec3 v, glm::vec3 axis);  // v made perpendicular to the unit axis
 
-template <class E>
-struct EnumName {
-  std::string_view name;
-  E value;
-};
+using sb::EnumName;  // shadowbench/vocabulary/names.h
 
 class Reader {
  public:
@@ -84,8 +81,9 @@ class Reader {
   glm::vec3 direction(const Node& parent, std::string_view key, glm::vec3 def, bool required = false);
   std::vector<double> numbers(const Node& n, size_t minSize, size_t maxSize, double lo, double hi);
 
-  template <class E, size_t N>
-  E enumeration(const Node& parent, std::string_view key, E def, const EnumName<E> (&names)[N]) {
+  // `names`: a range of EnumName<E> (an array here, or a vocabulary table).
+  template <class E, class Names>
+  E enumeration(const Node& parent, std::string_view key, E def, const Names& names) {
     Node n = parent.child(key);
     if (n.missing()) return def;
     if (n.value().is_string()) {

@@ -2,7 +2,7 @@
 // files; toJson (the way back) is in scenario_json.cpp.
 #include "shadowbench/scene/suite_parser.h"
 
-#include "shadowbench/scene/metric_catalogue.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
 #include "suite_parse_internal.h"
 
 #include <algorithm>
@@ -29,14 +29,9 @@ constexpr EnumName<JitterSequence> kJitterSequences[] = {{"none", JitterSequence
 constexpr EnumName<Comparison> kComparisons[] = {{"<", Comparison::Less},          {"<=", Comparison::LessEqual},
                                                  {">", Comparison::Greater},       {">=", Comparison::GreaterEqual},
                                                  {"baseline", Comparison::Baseline}};
-constexpr EnumName<Region> kRegions[] = {{"all", Region::All},
-                                         {"lit", Region::Lit},
-                                         {"umbra", Region::Umbra},
-                                         {"penumbra", Region::Penumbra},
-                                         {"depth_edge", Region::DepthEdge}};
-constexpr EnumName<BufferName> kBuffers[] = {
-    {"visibility", BufferName::Visibility}, {"denoised", BufferName::Denoised}, {"final", BufferName::Final},
-    {"accumulated", BufferName::Accumulated}};
+// Buffers and regions are spelt by the vocabulary (shadowbench/vocabulary/names.h).
+const std::vector<EnumName<Region>>& kRegions = regionNames();
+const std::vector<EnumName<BufferName>>& kBuffers = bufferNames();
 constexpr EnumName<CurveSweep> kCurveSweeps[] = {{"rays_per_pixel", CurveSweep::RaysPerPixel}};
 
 // Names become file names and URL parts: letters, digits, '_', '.', '-', not starting with a symbol.
@@ -46,8 +41,8 @@ bool validName(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [&](char ch) { return alnum(ch) || ch == '_' || ch == '.' || ch == '-'; });
 }
 
-template <class E, size_t N>
-std::string_view nameOf(const EnumName<E> (&names)[N], E v) {
+template <class Names, class E>
+std::string_view nameOf(const Names& names, E v) {
   for (const auto& e : names)
     if (e.value == v) return e.name;
   return "?";
@@ -242,6 +237,9 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario&
     const MetricInfo* info = gate.metric.empty() ? nullptr : findMetric(gate.metric);
     if (!gate.metric.empty() && !info) {
       c.r.error(g.child("metric"), "unknown metric \"" + gate.metric + "\" (docs/metrics.md lists them)");
+    } else if (info && info->kind == MetricKind::Info) {
+      c.r.error(g.child("metric"), "metric " + gate.metric + " is a fact about the comparison, not something a gate can judge");
+      info = nullptr;
     }
     gate.pass = c.r.string(g, "pass", "");
     if (info && info->needsPass && gate.pass.empty()) c.r.error(childPath(g.path(), "pass"), "metric " + gate.metric + " needs the pass it times");
@@ -529,8 +527,6 @@ std::string_view toString(DepthMode v) { return nameOf(kDepthModes, v); }
 std::string_view toString(ReferenceMode v) { return nameOf(kReferenceModes, v); }
 std::string_view toString(JitterSequence v) { return nameOf(kJitterSequences, v); }
 std::string_view toString(Comparison v) { return nameOf(kComparisons, v); }
-std::string_view toString(Region v) { return nameOf(kRegions, v); }
-std::string_view toString(BufferName v) { return nameOf(kBuffers, v); }
 std::string_view toString(CurveSweep v) { return nameOf(kCurveSweeps, v); }
 
 }  // namespace sb

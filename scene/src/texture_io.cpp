@@ -1,6 +1,6 @@
 #include "shadowbench/scene/texture_io.h"
 
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>

@@ -1,6 +1,6 @@
 // The glTF loader against the assets the suites use (suites/assets) and small fixtures: counts,
 // materials and alpha, instancing, skinning, node animation, and the refusals' exact diagnostics.
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/scene/gltf.h"
 
 #include <OpenImageIO/imageio.h>

@@ -153,7 +153,7 @@ SB_CONST uint kLayerSlots = 4u;
 // The shadow ray's payload: the talk's (visibility, hitT), and the translucent layers counted so far.
 struct ShadowPayload {
   float visibility;  // 1 unblocked; translucent layers lower it; opaque hits set 0
-  float hitT;        // distance to the hit the anyhit accepted; kRayInfinity when none
+  float hitT;        // distance to the hit the anyhit accepted; kNoBlocker when none
   uint layerCount;   // translucent layers counted
   uint pad0;
   uint layerInstance[kLayerSlots];  // gl_InstanceID of each counted layer

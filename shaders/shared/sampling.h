@@ -21,6 +21,10 @@ using uint = uint32_t;
 SB_CONST float kPi = 3.14159265358979323846f;
 // Rays with no end (directional lights) stop here; far beyond any scene a float can place.
 SB_CONST float kRayInfinity = 1e30f;
+// hitT where no ray found a blocker, in the renderer's buffers and the reference's alike (one value,
+// so a consumer never has to know which wrote a buffer; docs/definitions.md, "hitT"). As far as a ray
+// goes: a nearest-blocker minimum starts from it, and "no blocker" reads as "infinitely far".
+SB_CONST float kNoBlocker = kRayInfinity;
 
 SB_CONST uint kLightDirectional = 0u;
 SB_CONST uint kLightSpot = 1u;

@@ -1,4 +1,4 @@
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
 namespace sb {
 

@@ -1,13 +1,18 @@
-#include "shadowbench/scene/json_file.h"
+#include "shadowbench/vocabulary/files.h"
 
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <fstream>
 #include <sstream>
 
 namespace sb {
 
-nlohmann::ordered_json readJsonObjectFile(const std::filesystem::path& path, const char* what) {
+namespace fs = std::filesystem;
+
+nlohmann::ordered_json readJsonObjectFile(const fs::path& path, const char* what) {
   const std::string file = path.string();
   std::ifstream in(path);
   if (!in) throw InputError(file, "", "no such file, or it cannot be read");
@@ -21,6 +26,30 @@ nlohmann::ordered_json readJsonObjectFile(const std::filesystem::path& path, con
   }
   if (!j.is_object()) throw InputError(file, "", std::string("expected ") + what + " object");
   return j;
+}
+
+void writeFileAtomically(const fs::path& file, const std::function<void(const fs::path&)>& write) {
+  // The process id keeps shards on one machine apart, the counter the threads of one process.
+  static std::atomic<uint32_t> counter{0};
+  fs::path tmp = file;
+  tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  try {
+    write(tmp);
+    fs::rename(tmp, file);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+void writeFileAtomically(const fs::path& file, std::string_view text) {
+  writeFileAtomically(file, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(file.string() + ": cannot write");
+  });
 }
 
 }  // namespace sb

@@ -1,5 +1,6 @@
 // The metric names gates may use are documented, each one, in docs/metrics.md.
-#include "shadowbench/scene/metric_catalogue.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
+#include "shadowbench/vocabulary/names.h"
 
 #include <gtest/gtest.h>
 

@@ -19,15 +19,15 @@ void PassTimer::reset(VkCommandBuffer cmd) {
   mPasses.clear();
 }
 
-void PassTimer::begin(VkCommandBuffer cmd, const std::string& pass) {
+void PassTimer::begin(VkCommandBuffer cmd, Pass pass) {
   if (mPasses.size() >= mMax) throw RenderError("internal: more timed passes than the query pool holds");
   mPasses.push_back(pass);
   // ALL_COMMANDS: the timestamp waits for everything before it, so the pair brackets the pass alone.
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, mPool, static_cast<uint32_t>(2 * (mPasses.size() - 1)));
 }
 
-void PassTimer::end(VkCommandBuffer cmd, const std::string& pass) {
-  if (mPasses.empty() || mPasses.back() != pass) throw RenderError("internal: timer end(" + pass + ") without begin");
+void PassTimer::end(VkCommandBuffer cmd, Pass pass) {
+  if (mPasses.empty() || mPasses.back() != pass) throw RenderError("internal: timer end(" + std::string(toString(pass)) + ") without begin");
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, mPool, static_cast<uint32_t>(2 * (mPasses.size() - 1) + 1));
 }
 
@@ -42,7 +42,7 @@ std::map<std::string, double> PassTimer::read() const {
   uint64_t mask = bits >= 64 ? ~0ull : ((1ull << bits) - 1);
   for (size_t i = 0; i < mPasses.size(); ++i) {
     uint64_t d = (t[2 * i + 1] - t[2 * i]) & mask;  // wraps correctly within the valid bits
-    ms[mPasses[i]] += static_cast<double>(d) * mDevice.timestampPeriodNs() * 1e-6;
+    ms[std::string(toString(mPasses[i]))] += static_cast<double>(d) * mDevice.timestampPeriodNs() * 1e-6;
   }
   return ms;
 }

@@ -3,6 +3,8 @@
 // has 64 valid bits and a period of 1 ns; the period is applied anyway.
 #include "vk/device.h"
 
+#include "shadowbench/vocabulary/names.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -17,16 +19,16 @@ class PassTimer {
   PassTimer& operator=(const PassTimer&) = delete;
 
   void reset(VkCommandBuffer cmd);                       // start of the frame's command buffer
-  void begin(VkCommandBuffer cmd, const std::string& pass);
-  void end(VkCommandBuffer cmd, const std::string& pass);
-  // After the frame's fence: milliseconds per pass (a pass timed twice adds up).
+  void begin(VkCommandBuffer cmd, Pass pass);
+  void end(VkCommandBuffer cmd, Pass pass);
+  // After the frame's fence: milliseconds per pass, keyed by the pass's name (a pass timed twice adds up).
   std::map<std::string, double> read() const;
 
  private:
   const Device& mDevice;
   VkQueryPool mPool = VK_NULL_HANDLE;
   uint32_t mMax;
-  std::vector<std::string> mPasses;  // pass of query pair i
+  std::vector<Pass> mPasses;  // pass of query pair i
 };
 
 }  // namespace sb::vk

@@ -11,8 +11,7 @@
 
 namespace sb {
 
-enum class Status { Pass, Fail, Inconclusive, Error };
-const char* toString(Status s);
+// Status, Verdict and ControlVerdict are the vocabulary's (shadowbench/vocabulary/names.h).
 
 struct GateResult {
   std::string name;
@@ -33,8 +32,8 @@ struct ControlResult {
   std::string name;
   std::string description;
   std::vector<GateResult> gates;
-  // "fails as expected" (the gate works), "passed" (the gate lost its power), "inconclusive", "error"
-  std::string verdict;
+  // FailsAsExpected: the gate works; Passed: the gate lost its power.
+  ControlVerdict verdict = ControlVerdict::Error;
   std::string error;
 };
 

@@ -3,6 +3,8 @@
 // Chromium's Pinpoint, two rank tests look at the samples (Mann-Whitney U for a shift,
 // Kolmogorov-Smirnov for any change of distribution) and a minimum effect size keeps a change that
 // is real but too small to matter from failing a build. The verdict has three outcomes.
+#include "shadowbench/vocabulary/names.h"
+
 #include <string>
 #include <vector>
 
@@ -26,8 +28,7 @@ double median(std::vector<double> v);
 // Skipped: nothing to compare with (a baseline gate before any baseline was blessed). It neither
 // passes nor fails the scenario, is not rerun (more frames cannot create a baseline), and shows as
 // skipped in the reports.
-enum class Verdict { Pass, Fail, Inconclusive, Skipped };
-const char* toString(Verdict v);
+// Verdict is the vocabulary's (shadowbench/vocabulary/names.h).
 
 struct CostComparison {
   Verdict verdict = Verdict::Inconclusive;

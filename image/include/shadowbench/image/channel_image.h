@@ -1,6 +1,10 @@
 #pragma once
 // Float images with named channels: the frame buffers the renderer and the reference write and the
 // harness reads (multi-channel OpenEXR), and 8-bit PNG previews of them.
+#include "shadowbench/vocabulary/names.h"
+
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,6 +30,11 @@ struct ChannelImage {
   const std::vector<float>& at(std::string_view name) const;
   std::vector<float>& at(std::string_view name);
 };
+
+// A vector per pixel as the vocabulary's three channels ("N.X", "N.Y", "N.Z"), and back; reading
+// throws std::out_of_range naming a missing channel.
+void addVectorChannels(ChannelImage& image, VectorChannel c, const std::vector<glm::vec3>& values);
+std::vector<glm::vec3> vectorChannels(const ChannelImage& image, VectorChannel c);
 
 // Writes every channel as 32-bit float, ZIP-compressed, through a temporary file renamed into place
 // so a reader never sees half a file. Throws std::runtime_error naming the file on failure.

@@ -24,6 +24,7 @@
 // alpha-tested geometry.
 #include "shadowbench/scene/scenario.h"
 #include "shadowbench/scene/scene.h"
+#include "shared/sampling.h"
 
 #include <cstdint>
 #include <functional>
@@ -34,9 +35,10 @@
 namespace sb::reference {
 
 // Bump whenever a change alters any reference output: it is part of every cache key.
-inline constexpr uint32_t kReferenceVersion = 3;
+// 4: hitT is shared::kNoBlocker (1e30) where no blocker was found, as in the renderer (was -1).
+inline constexpr uint32_t kReferenceVersion = 4;
 
-inline constexpr float kNoBlocker = -1.0f;
+inline constexpr float kNoBlocker = shared::kNoBlocker;
 
 struct LightBuffers {
   std::vector<float> visibility;  // V, per pixel
@@ -98,9 +100,6 @@ class ReferenceRenderer {
 // The frames that get a reference: scenario.reference.frames, or every frame when that is empty.
 std::vector<uint32_t> referenceFrames(const Scenario& scenario);
 
-// Channel names in the EXR files.
-std::string visibilityChannel(size_t light);  // "V.<i>"
-std::string stdErrorChannel(size_t light);    // "V_stderr.<i>"
-std::string hitTChannel(size_t light);        // "hitT.<i>"
+// The EXR's channel names are the vocabulary's (shadowbench/vocabulary/names.h).
 
 }  // namespace sb::reference

@@ -12,7 +12,7 @@ namespace sb {
 
 struct LightBuffers {
   std::vector<float> visibility;  // mean of the rays, 0..1
-  std::vector<float> hitT;        // distance to the blocker the anyhit accepted; 1e30 where none
+  std::vector<float> hitT;        // distance to the blocker the anyhit accepted; kNoBlocker (shared/sampling.h) where none
   std::vector<float> rays;        // samples taken (0 where skipped or no surface)
   std::vector<float> denoised;    // the spatial denoiser's V; empty unless renderer.denoiser.enabled
 };

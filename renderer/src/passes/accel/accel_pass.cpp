@@ -30,7 +30,7 @@ void AccelPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuf
   bool anyBlas = false;
   for (size_t i = 0; i < mBlas.size(); ++i) {
     if (!mBlas[i]->built() || buffers.changed()[i]) {
-      if (!anyBlas) timer.begin(cmd, "blas");
+      if (!anyBlas) timer.begin(cmd, Pass::Blas);
       anyBlas = true;
       bool refit = mBlas[i]->built();
       mBlas[i]->record(cmd, refit);
@@ -41,7 +41,7 @@ void AccelPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuf
     // BLAS writes must land before the TLAS build reads them.
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ACCELERATION_STRUCTURE_BUILD_BIT_KHR, VK_ACCESS_2_ACCELERATION_STRUCTURE_WRITE_BIT_KHR,
                       VK_PIPELINE_STAGE_2_ACCELERATION_STRUCTURE_BUILD_BIT_KHR, VK_ACCESS_2_ACCELERATION_STRUCTURE_READ_BIT_KHR);
-    timer.end(cmd, "blas");
+    timer.end(cmd, Pass::Blas);
   }
   std::vector<glm::vec3> meshCentres;  // object-space bounds centre per mesh: the instances' sort key
   for (const auto& m : geometry.meshes) {
@@ -62,12 +62,12 @@ void AccelPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuf
     instances.push_back(t);
     counters.triangles += r.indexCount / 3;
   }
-  timer.begin(cmd, "tlas");
+  timer.begin(cmd, Pass::Tlas);
   mTlas.record(cmd, std::move(instances));
   // The TLAS must be complete before any ray is traced against it.
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ACCELERATION_STRUCTURE_BUILD_BIT_KHR, VK_ACCESS_2_ACCELERATION_STRUCTURE_WRITE_BIT_KHR,
                     VK_PIPELINE_STAGE_2_RAY_TRACING_SHADER_BIT_KHR, VK_ACCESS_2_ACCELERATION_STRUCTURE_READ_BIT_KHR);
-  timer.end(cmd, "tlas");
+  timer.end(cmd, Pass::Tlas);
   for (const auto& b : mBlas) {
     counters.blasBytes += b->bytes();
     counters.scratchBytes += b->scratchBytes();

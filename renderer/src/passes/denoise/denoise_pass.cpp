@@ -38,7 +38,7 @@ void DenoisePass::bindOutputs(vk::FrameDescriptors& d) const {
 }
 
 void DenoisePass::record(VkCommandBuffer cmd, vk::PassTimer& timer, uint32_t lights) {
-  timer.begin(cmd, "denoise");
+  timer.begin(cmd, Pass::Denoise);
   // The shadow pass's outputs are written before this reads them.
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
@@ -55,7 +55,7 @@ void DenoisePass::record(VkCommandBuffer cmd, vk::PassTimer& timer, uint32_t lig
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_MEMORY_READ_BIT);
   }
-  timer.end(cmd, "denoise");
+  timer.end(cmd, Pass::Denoise);
 }
 
 }  // namespace sb::passes

@@ -21,8 +21,8 @@ const SlotTable& GBufferPass::slots() {
   return t;
 }
 
-GBufferPass::GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, std::string name, uint32_t camera)
-    : mDevice(device), mDescriptors(descriptors), mName(std::move(name)), mCamera(camera) {
+GBufferPass::GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, Pass pass, uint32_t camera)
+    : mDevice(device), mDescriptors(descriptors), mPass(pass), mCamera(camera) {
   vk::GraphicsPipelineDesc d;
   d.vertex = "gbuffer_vert";
   d.fragment = "gbuffer_frag";
@@ -48,7 +48,7 @@ void GBufferPass::resize(uint32_t width, uint32_t height) {
 }
 
 void GBufferPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuffers& scene) {
-  timer.begin(cmd, mName);
+  timer.begin(cmd, mPass);
   vk::transition(cmd, mDepth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, mNormal, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, mMotion, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
@@ -112,7 +112,7 @@ void GBufferPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneB
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_RAY_TRACING_SHADER_BIT_KHR | VK_PIPELINE_STAGE_2_HOST_BIT,
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
-  timer.end(cmd, mName);
+  timer.end(cmd, mPass);
 }
 
 void GBufferPass::bindOutputs(vk::FrameDescriptors& d) const {

@@ -20,7 +20,7 @@ namespace sb::passes {
 class GBufferPass {
  public:
   // `name` is the timer's pass name; `camera` is shared::kCamera*.
-  GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, std::string name, uint32_t camera);
+  GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, Pass pass, uint32_t camera);
 
   void resize(uint32_t width, uint32_t height);
   void record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuffers& scene);
@@ -36,7 +36,7 @@ class GBufferPass {
  private:
   const vk::Device& mDevice;
   const vk::FrameDescriptors& mDescriptors;
-  std::string mName;
+  Pass mPass;
   uint32_t mCamera;
   uint32_t mWidth = 0, mHeight = 0;
   std::unique_ptr<vk::GraphicsPipeline> mPipeline;

@@ -98,7 +98,7 @@ void ShadowPass::trace(VkCommandBuffer cmd, uint32_t phase, uint32_t lightType, 
 
 void ShadowPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const std::vector<uint32_t>& lightTypes, bool adaptive) {
   const VkPipelineBindPoint point = mTracing == ShadowTracing::RayQuery ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR;
-  timer.begin(cmd, "shadows");
+  timer.begin(cmd, Pass::Shadows);
   vkCmdFillBuffer(cmd, mCounters.handle(), 0, VK_WHOLE_SIZE, 0);
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     mStage, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -113,7 +113,7 @@ void ShadowPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const std::ve
   }
   vk::memoryBarrier(cmd, mStage, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_MEMORY_READ_BIT);
-  timer.end(cmd, "shadows");
+  timer.end(cmd, Pass::Shadows);
 }
 
 }  // namespace sb::passes

@@ -3,6 +3,7 @@
 // it are relative to the report's folder. ReportFilesSink (report_files.h) writes it atomically
 // after every scenario, so a killed run leaves a valid report of what finished.
 #include "shadowbench/harness/runner.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,7 +30,6 @@ nlohmann::ordered_json scenarioJson(const ScenarioResult& r);
 nlohmann::ordered_json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results);
 
 // Writes `text` to `file` through a temporary file in the same folder and a rename.
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
 
 std::string utcNow();  // ISO 8601 with seconds, e.g. 2026-12-13T16:55:14Z
 

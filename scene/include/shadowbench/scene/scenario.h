@@ -6,6 +6,7 @@
 #include "shadowbench/scene/light.h"
 #include "shadowbench/scene/procedural.h"
 #include "shadowbench/scene/scene.h"
+#include "shadowbench/vocabulary/names.h"
 
 #include <nlohmann/json.hpp>
 
@@ -27,10 +28,9 @@ enum class DepthMode : uint8_t { Jittered, Unjittered, Reconstructed };
 enum class ReferenceMode : uint8_t { Independent, Matched };
 enum class JitterSequence : uint8_t { None, Halton23 };
 enum class Comparison : uint8_t { Less, LessEqual, Greater, GreaterEqual, Baseline };
-enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge };
-// Accumulated: the mean of the visibility buffer over the timed frames of a still scenario, the
+// Region and BufferName are the vocabulary's (shadowbench/vocabulary/names.h). The accumulated
+// buffer is the mean of the visibility buffer over the timed frames of a still scenario, the
 // converged estimate: its error against the reference is the renderer's bias, its noise mostly gone.
-enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated };
 
 struct MaterialOverride {
   std::optional<MaterialKind> kind;
@@ -215,8 +215,6 @@ std::string_view toString(DepthMode v);
 std::string_view toString(ReferenceMode v);
 std::string_view toString(JitterSequence v);
 std::string_view toString(Comparison v);
-std::string_view toString(Region v);
-std::string_view toString(BufferName v);
 std::string_view toString(CurveSweep v);
 
 }  // namespace sb

@@ -4,7 +4,7 @@
 // Every error found is collected with the file and the JSON path of the field; nothing is silently
 // ignored (unknown keys are errors). Asset paths resolve relative to the suite file and may not
 // leave the suite root: the nearest enclosing folder named `suites`, or the suite's own folder.
-#include "shadowbench/scene/diagnostics.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/scene/scenario.h"
 
 #include <filesystem>

@@ -1,0 +1,20 @@
+# The command line: build/shadowbench. It wires the engines (renderer, reference) and the result
+# sinks (reports) into the harness; nothing below depends on it.
+add_executable(shadowbench
+  main.cpp
+  suite_input.cpp
+  validate_command.cpp
+  reference_command.cpp
+  render_command.cpp
+  devices_command.cpp
+  bless_command.cpp
+  run_command.cpp
+  calibrate_command.cpp
+  engine_factory.cpp
+)
+target_include_directories(shadowbench PRIVATE .)
+target_link_libraries(shadowbench PRIVATE shadowbench::reference shadowbench::renderer shadowbench::image shadowbench::harness
+  shadowbench::reports shadowbench::scene shadowbench::vocabulary CLI11::CLI11)
+target_compile_definitions(shadowbench PRIVATE SHADOWBENCH_VERSION="${PROJECT_VERSION}")
+# The binary sits at the top of the build folder: $BUILD_DIR/shadowbench.
+set_target_properties(shadowbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,92 @@
+// The metric catalogue and measure() held to each other both ways: every metric measure() writes is
+// catalogued (so a gate can name it and the docs list it), and every catalogued metric is written by
+// measure() for some scenario (a catalogued name nothing produces would only surface as a gate that
+// is inconclusive at run time). Value-level behaviour is test_metrics.cpp's; this checks the names.
+#include "shadowbench/harness/measure.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace sb {
+namespace {
+
+constexpr uint32_t kSide = 32;
+
+// A plausible frame: a penumbra ramp across the image, so every region has pixels.
+RenderedFrame renderedFrame(uint32_t k) {
+  RenderedFrame f;
+  f.buffers = ChannelImage(kSide, kSide);
+  std::vector<float> v(kSide * kSide);  // a copy: add() may move the channels it has handed out
+  for (uint32_t i = 0; i < v.size(); ++i) v[i] = std::min(1.0f, static_cast<float>(i % kSide) / 16.0f + 0.01f * (k % 2));
+  f.buffers.add(channelName(LightChannel::Visibility, 0)) = v;
+  f.buffers.add(channelName(LightChannel::Denoised, 0)) = v;
+  f.buffers.add(channelName(LightChannel::Rays, 0), 1.0f);
+  f.buffers.add(channelName(VectorChannel::Motion, 0), 0.0f);
+  f.buffers.add(channelName(VectorChannel::Motion, 1), 0.0f);
+  f.passMs = {{"shadows", 1.0}, {"gbuffer", 0.5}};
+  f.counters = {{"rays_cast", 1024.0}, {"as_build_ms", 2.0}, {"as_bytes", 4096.0}};
+  return f;
+}
+
+ReferenceFrame referenceFrame() {
+  ReferenceFrame r;
+  r.buffers = ChannelImage(kSide, kSide);
+  std::vector<float> v(kSide * kSide), depth(kSide * kSide);
+  for (uint32_t i = 0; i < v.size(); ++i) {
+    v[i] = std::min(1.0f, static_cast<float>(i % kSide) / 16.0f);
+    depth[i] = i / kSide < kSide / 2 ? 0.5f : 0.9f;  // one depth edge
+  }
+  r.buffers.add(channelName(LightChannel::Visibility, 0)) = v;
+  r.buffers.add(std::string(kDepthChannel)) = depth;
+  r.buffers.add(channelName(LightChannel::StdError, 0), 0.01f);
+  r.buffers.add(std::string(kCoverageChannel), 1.0f);
+  for (int axis = 0; axis < 3; ++axis) r.buffers.add(channelName(VectorChannel::Position, axis), 0.0f);
+  return r;
+}
+
+std::set<std::string> measuredNames(const Scenario& s) {
+  Measurements m;
+  for (uint32_t k = 0; k < s.frames; ++k) {
+    m.frames.push_back(renderedFrame(k));
+    m.references[k] = referenceFrame();
+  }
+  m.repeat = m.frames.front();
+  std::set<std::string> names;
+  for (const auto& [key, value] : measure(s, m)) names.insert(key.substr(0, key.find('/')));
+  return names;
+}
+
+Scenario scenario(bool moving) {
+  Scenario s;
+  s.name = moving ? "moving" : "still";
+  s.width = s.height = kSide;
+  s.frames = 4;
+  s.lights.resize(1);
+  if (moving) {
+    if (s.camera.keys.empty()) s.camera.keys.push_back(CameraKey{});
+    CameraKey later;
+    later.t = 1.0;
+    later.pose.eye.x += 0.1f;
+    s.camera.keys.push_back(later);
+  }
+  return s;
+}
+
+TEST(MetricCoverage, MeasureWritesOnlyCataloguedMetrics) {
+  for (bool moving : {false, true}) {
+    for (const std::string& name : measuredNames(scenario(moving)))
+      EXPECT_NE(findMetric(name), nullptr) << "measure() writes \"" << name << "\", which the catalogue does not list";
+  }
+}
+
+TEST(MetricCoverage, EveryCataloguedMetricIsMeasured) {
+  std::set<std::string> measured = measuredNames(scenario(false));
+  measured.merge(measuredNames(scenario(true)));
+  for (const MetricInfo& info : metricCatalogue())
+    EXPECT_TRUE(measured.count(std::string(info.name))) << "the catalogue lists \"" << info.name << "\", which measure() never writes";
+}
+
+}  // namespace
+}  // namespace sb

@@ -1,0 +1,72 @@
+#pragma once
+// The closed sets of names that cross module boundaries: EXR channels, the buffers a gate reads,
+// regions, render passes, verdicts. Each is an enum with its spelling in one table (names.cpp), so
+// the suite parser, the renderer, the reference, the harness and the reports cannot disagree.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sb {
+
+// A name and the value it spells, for the tables below and the suite parser's enumerations.
+template <class E>
+struct EnumName {
+  std::string_view name;
+  E value;
+};
+
+// ---- Buffers a gate, a curve or a preview reads (docs/definitions.md, "Buffers").
+enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated };
+const std::vector<EnumName<BufferName>>& bufferNames();
+std::string_view toString(BufferName v);
+
+// ---- Regions of the reference's image that a metric is pooled over.
+enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge };
+const std::vector<EnumName<Region>>& regionNames();
+std::string_view toString(Region v);
+
+// ---- EXR channels of a frame. Per-light channels are "<prefix>.<light>", vector channels
+// "<prefix>.X|Y|Z".
+enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised };
+std::string channelName(LightChannel c, size_t light);
+enum class VectorChannel : uint8_t { Normal, Position, Motion };
+std::string channelName(VectorChannel c, int axis);  // axis 0..2 (motion has X and Y only)
+inline constexpr std::string_view kCoverageChannel = "coverage";
+inline constexpr std::string_view kDepthChannel = "depth";
+
+// The renderer's channel that holds a buffer, or none where a buffer is not one frame's channel
+// (accumulated is a mean over frames; final has no writer yet).
+std::optional<LightChannel> bufferChannel(BufferName b);
+
+// ---- Render passes, in the order a frame runs them; their names key timings, cost gates and delays.
+enum class Pass : uint8_t {
+  VertexTransform,
+  Blas,
+  Tlas,
+  Gbuffer,
+  GbufferUnjittered,
+  ShadowMaps,
+  Shadows,
+  Adaptive,
+  Denoise,
+  Composite,
+};
+const std::vector<EnumName<Pass>>& passTable();
+std::string_view toString(Pass p);
+std::optional<Pass> findPass(std::string_view name);
+const std::vector<std::string_view>& passNames();
+
+// ---- Verdicts. A gate's, a control's (against its expectation to fail) and a scenario's.
+enum class Verdict { Pass, Fail, Inconclusive, Skipped };
+const char* toString(Verdict v);
+
+enum class ControlVerdict { FailsAsExpected, Passed, Inconclusive, Error };
+const char* toString(ControlVerdict v);  // "fails as expected", "passed", "inconclusive", "error"
+std::optional<ControlVerdict> parseControlVerdict(std::string_view s);
+
+enum class Status { Pass, Fail, Inconclusive, Error };
+const char* toString(Status s);
+
+}  // namespace sb
