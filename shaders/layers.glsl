@@ -1,6 +1,6 @@
-// The translucent-layer rule on a shadow ray's payload (the talk's TranslucentAnyHit, DESIGN.md
-// "Visibility, defined"), shared by translucent.rahit and the ray-query variant (shadow_query.comp) so
-// the two count layers the same way.
+// The translucent-layer rule on a shadow ray's payload (the talk's TranslucentAnyHit,
+// docs/definitions.md, "Visibility, defined"), shared by translucent.rahit and the ray-query variant
+// (shadow_query.comp) so the two count layers the same way.
 #ifndef SB_LAYERS_GLSL
 #define SB_LAYERS_GLSL
 #include "bindings.glsl"

@@ -6,8 +6,9 @@
 //  phase 1: every covered pixel takes frame.raysPerPixel samples (1 when adaptive) and writes V, hitT and
 //           the rays taken, plus its phase-1 (V, hitT) for phase 2;
 //  phase 2 (adaptive): up to 2 more samples where the 8 neighbours' phase-1 results disagree. The decision
-//           reads the neighbours only, not the pixel itself, so V stays unbiased (DESIGN.md); the talk's
-//           variant that reads the centre too is frame.adaptiveIncludeCenter (biased).
+//           reads the neighbours only, not the pixel itself, so V stays unbiased (docs/definitions.md,
+//           "Adaptive rays"); the talk's variant that reads the centre too is
+//           frame.adaptiveIncludeCenter (biased).
 #ifndef SB_SHADOW_COMMON_GLSL
 #define SB_SHADOW_COMMON_GLSL
 #extension GL_GOOGLE_include_directive : require

@@ -1,7 +1,7 @@
 #pragma once
-// Embree filter functions: the anyhit logic of DESIGN.md "Visibility, defined" for alpha-tested and
-// translucent meshes (opaque meshes have no filter, so their hits block at once). Every query passes a
-// QueryContext, whose `query` says which rule applies:
+// Embree filter functions: the anyhit logic of docs/definitions.md, "Visibility, defined" for
+// alpha-tested and translucent meshes (opaque meshes have no filter, so their hits block at once).
+// Every query passes a QueryContext, whose `query` says which rule applies:
 // - Primary: translucent hits are ignored; alpha-tested hits count where alpha >= cutoff.
 // - Shadow (occluded): alpha-tested hits block where alpha >= cutoff; a translucent hit with
 //   alpha >= cutoff is a layer, shared::translucentLayer(v, kTranslucentLayerWeight), and blocks once v

@@ -52,8 +52,8 @@ struct PixelRotation {
 
 // Depends on the pixel and the light, so neither neighbours nor lights share an error (two pixels
 // share a rotation with odds 1 in rotationClasses(N), and even then their points and so their rays
-// differ); not on the frame, so a still view gives the same reference every frame (DESIGN.md: the
-// reference's own temporal variation is zero for a still view).
+// differ); not on the frame, so a still view gives the same reference every frame (docs/metrics.md:
+// the reference's own temporal variation is zero for a still view).
 inline PixelRotation sampleRotation(uint32_t pixelIndex, uint32_t light, uint32_t samples) {
   const uint32_t h = shared::pcgHash(pixelIndex ^ shared::pcgHash(light + 0x7F4A7C15u));
   const uint32_t c = h & (rotationClasses(samples) - 1u);

@@ -1,5 +1,5 @@
 // The shared sampling code (shaders/shared/sampling.h) against closed forms: the distributions both
-// renderers use must be what DESIGN.md's visibility definition says.
+// renderers use must be what docs/definitions.md, "Visibility, defined" says.
 #include "shadowbench/scene/shadow_light.h"
 
 #include <gtest/gtest.h>

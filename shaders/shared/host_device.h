@@ -140,11 +140,12 @@ struct GpuTexture {
   uint pad0;
 };
 
-// A translucent pane is one surface, one layer (DESIGN.md "Visibility, defined"), but a ray through an
-// edge that two of its triangles share hits both, at the same distance: NO_DUPLICATE_ANY_HIT stops a
-// primitive counting twice, not two primitives. So the payload remembers the layers it has counted
-// (instance and distance), and a hit on the same instance within kSameSurface (relative) of a counted
-// layer's distance is that layer again; the reference's filter applies the same rule (its kSameSurface).
+// A translucent pane is one surface, one layer (docs/definitions.md, "Visibility, defined"), but a
+// ray through an edge that two of its triangles share hits both, at the same distance:
+// NO_DUPLICATE_ANY_HIT stops a primitive counting twice, not two primitives. So the payload remembers
+// the layers it has counted (instance and distance), and a hit on the same instance within
+// kSameSurface (relative) of a counted layer's distance is that layer again; the reference's filter
+// applies the same rule (its kSameSurface).
 SB_CONST float kSameSurface = 1e-5f;
 // Three layers of 1/3 end the ray, so three slots cover the talk's rule; one spare for a debug layer
 // weight that takes more (beyond the slots, layers are counted without the check).

@@ -1,5 +1,5 @@
 // Shadow-ray sampling shared by the GLSL shaders and the C++ reference, so both estimate visibility
-// with the same distributions (docs/architecture.md, "Visibility, defined"). Written in the common
+// with the same distributions (docs/definitions.md, "Visibility, defined"). Written in the common
 // subset of GLSL 4.6 and C++20 with glm: no references, no out parameters, no bool in structs.
 #ifndef SB_SHARED_SAMPLING_H
 #define SB_SHARED_SAMPLING_H

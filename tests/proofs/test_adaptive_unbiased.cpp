@@ -1,4 +1,4 @@
-// Adaptive rays against the reference (issue 4's proof; DESIGN.md "Visibility, defined"): phase 2 decides
+// Adaptive rays against the reference (issue 4's proof; docs/definitions.md, "Adaptive rays"): phase 2 decides
 // from the 8 neighbours' phase-1 results only, so a pixel's extra rays are independent of its own
 // samples and the estimate stays unbiased: averaged over frames with changing seeds it converges to the
 // reference. The talk's variant that also reads the centre (adaptive.include_center) is biased: a

@@ -131,7 +131,7 @@ TEST_P(Convergence, ErrorFallsAsOneOverSqrtFramesAndMeansSitWithinTheirNoise) {
     chiB += eB * eB / (bound / b.frames + se2);
   }
   std::printf("%s/%s: %zu penumbra pixels\n", name(blocker).c_str(), name(kind).c_str(), n);
-  ASSERT_GE(n, 64u) << "too few penumbra pixels for statistics (DESIGN.md: regions under 64 pixels are not computed)";
+  ASSERT_GE(n, 64u) << "too few penumbra pixels for statistics (docs/metrics.md: regions under 64 pixels are not computed)";
   mseA /= n, mseB /= n, varA /= n, varB /= n, refErr /= n;
   sdA = std::sqrt(sdA) / n, sdB = std::sqrt(sdB) / n;
   const double ratio = std::sqrt(mseA / mseB);

@@ -1,7 +1,7 @@
-// Translucent layers (the talk's TranslucentAnyHit, DESIGN.md "Visibility, defined"): under a hard sun,
-// ground under k = 0..4 stacked panes has V = 1, 2/3, 1/3, 0, 0, equal to the Embree reference, the same
-// bits on every run and whatever order the traversal meets the panes in; and a pane is one surface, so
-// a ray through the diagonal its two triangles share counts it once.
+// Translucent layers (the talk's TranslucentAnyHit, docs/definitions.md, "Visibility, defined"): under
+// a hard sun, ground under k = 0..4 stacked panes has V = 1, 2/3, 1/3, 0, 0, equal to the Embree
+// reference, the same bits on every run and whatever order the traversal meets the panes in; and a pane
+// is one surface, so a ray through the diagonal its two triangles share counts it once.
 #include "proof_support.h"
 #include "shared/sampling.h"
 

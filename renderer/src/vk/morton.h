@@ -1,8 +1,8 @@
 #pragma once
 // Morton (Z-order) sorting of triangles and instances before an AS build. Lavapipe's BVH quality follows
 // the order of the primitives it is given: an unsorted 100k-triangle scene traced about 150x slower
-// (DESIGN.md). Centroids are scaled to a cube (the largest extent on every axis, not per axis) so the
-// curve does not stretch along thin scenes.
+// (docs/decisions.md, "Lavapipe facts"). Centroids are scaled to a cube (the largest extent on every
+// axis, not per axis) so the curve does not stretch along thin scenes.
 #include <glm/glm.hpp>
 
 #include <cstdint>

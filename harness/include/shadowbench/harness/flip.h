@@ -15,7 +15,7 @@
 //   the luminance normalised to [0, 1]; difference ^qf.
 //   final error: colour ^ (1 - feature).
 // Inputs are display-encoded (sRGB) in [0, 1]; visibility is read as grey through the sRGB transfer
-// function (DESIGN.md, "Buffers and encodings"), see greyFromLinear.
+// function (docs/metrics.md), see greyFromLinear.
 #include "shadowbench/harness/metric_value.h"
 #include "shadowbench/harness/regions.h"
 

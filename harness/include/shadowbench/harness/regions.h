@@ -9,7 +9,7 @@
 
 namespace sb {
 
-// A region with fewer pixels gives null metrics and inconclusive gates (DESIGN.md).
+// A region with fewer pixels gives null metrics and inconclusive gates (docs/metrics.md).
 constexpr size_t kMinRegionPixels = 64;
 
 struct RegionMask {

@@ -1,6 +1,6 @@
 #pragma once
 // The Embree reference: ground-truth visibility per pixel and light for the frames of a scenario, as
-// DESIGN.md "Visibility, defined" states it. The shaded points come from one of two places:
+// docs/definitions.md, "Visibility, defined" states it. The shaded points come from one of two places:
 // - independent mode (render): a primary ray through each pixel centre of the non-jittered camera;
 //   shadow rays start at offsetOrigin(p, n) (shadow_pass.h), the reference's own offset.
 // - matched mode (renderMatched): the renderer's own G-buffer of the frame (MatchedGBuffer), and the

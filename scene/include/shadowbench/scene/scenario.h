@@ -71,7 +71,8 @@ struct GeometrySpec {
 
 struct AdaptiveSettings {
   bool enabled = false;
-  // The talk's variant reads the centre pixel too; that biases V (DESIGN.md), so it is opt-in.
+  // The talk's variant reads the centre pixel too; that biases V (docs/definitions.md, "Adaptive rays"),
+  // so it is opt-in.
   bool includeCenter = false;
   float visibilityThreshold = 0.0f;  // neighbours disagree when max - min of V exceeds this
   float hitTThreshold = 0.5f;        // ... or when their hitT differ by more than this fraction
