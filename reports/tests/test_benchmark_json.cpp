@@ -1,6 +1,7 @@
 // benchmark.json against what Google Benchmark itself writes and what its tools/compare.py reads.
 // data/google_benchmark_sample.json is real output of Debian's libbenchmark 1.7.1 (reference_bench
-// --benchmark_format=json --benchmark_repetitions=2), user counters removed.
+// --benchmark_format=json --benchmark_repetitions=2), user counters removed and the executable's path
+// made relative, so the file names no folder of the machine it came from.
 #include "sample_results.h"
 
 #include "shadowbench/reports/benchmark_json.h"
