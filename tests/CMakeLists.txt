@@ -31,3 +31,11 @@ set_tests_properties(e2e.reference PROPERTIES LABELS e2e TIMEOUT 300)
 add_test(NAME e2e.device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)
 set_tests_properties(e2e.device_check PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
 add_subdirectory(proofs)
+
+# The repository stands alone: no citation of documents outside it, no dead link in its markdown, and
+# the module graph in docs/architecture.md is the CMake targets' own.
+add_test(NAME docs.standalone COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.py ${SHADOWBENCH_SOURCE_DIR})
+add_test(NAME docs.module_graph COMMAND ${Python3_EXECUTABLE} ${SHADOWBENCH_SOURCE_DIR}/ci/module-graph --check
+         --cmake ${CMAKE_COMMAND} --generator ${CMAKE_GENERATOR})
+set_tests_properties(docs.standalone docs.module_graph PROPERTIES LABELS unit)
+set_tests_properties(docs.module_graph PROPERTIES TIMEOUT 180)
