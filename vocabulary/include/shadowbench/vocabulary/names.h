@@ -17,7 +17,7 @@ struct EnumName {
   E value;
 };
 
-// ---- Buffers a gate, a curve or a preview reads (docs/definitions.md, "Buffers").
+// ---- Buffers a gate, a curve or a preview reads (docs/metrics.md, "Buffers").
 enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated };
 const std::vector<EnumName<BufferName>>& bufferNames();
 std::string_view toString(BufferName v);
