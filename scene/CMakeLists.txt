@@ -21,6 +21,7 @@ add_library(shadowbench_scene
   src/metric_catalogue.cpp
   src/parse_lights.cpp
   src/parse_geometry.cpp
+  src/suite_keys.cpp
   src/suite_parser.cpp
   src/scenario_json.cpp
   src/build_scene.cpp

@@ -64,7 +64,7 @@ static size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-bool Reader::object(const Node& n, std::initializer_list<std::string_view> allowed) {
+bool Reader::object(const Node& n, const std::vector<std::string_view>& allowed) {
   if (n.missing()) return false;
   if (!n.value().is_object()) {
     error(n, "expected an object, got " + describe(n.value()));

@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
-#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -67,8 +66,8 @@ class Reader {
   void error(const std::string& path, std::string message) { mDiag.error(mFile, path, std::move(message)); }
   void error(const Node& n, std::string message) { error(n.path(), std::move(message)); }
 
-  // Checks the node is an object whose keys (in every layer) are all in `allowed`.
-  bool object(const Node& n, std::initializer_list<std::string_view> allowed);
+  // Checks the node is an object whose keys (in every layer) are all in `allowed` (a suiteKeys() kind's).
+  bool object(const Node& n, const std::vector<std::string_view>& allowed);
   bool array(const Node& n, size_t minSize, size_t maxSize);
 
   // Field readers: a missing field gives the default (or an error when `required`), a bad one an

@@ -2,6 +2,7 @@
 // animated, with an optional material override.
 #include "shadowbench/scene/gltf.h"
 #include "shadowbench/scene/lod.h"
+#include "shadowbench/scene/suite_keys.h"
 #include "suite_parse_internal.h"
 
 #include <algorithm>
@@ -19,11 +20,10 @@ constexpr double kMaxCoordinate = 1e7;
 constexpr size_t kMaxInstances = 100000;
 }  // namespace
 
-Transform parseTransform(ParseContext& c, const Node& n, std::initializer_list<std::string_view> extraKeys) {
+Transform parseTransform(ParseContext& c, const Node& n, std::string_view kind) {
   Transform t;
   if (n.missing()) return t;
-  std::vector<std::string_view> keys{"translation", "rotation_deg", "rotation_quat", "scale"};
-  keys.insert(keys.end(), extraKeys.begin(), extraKeys.end());
+  const KeyList& keys = suiteKeys(kind);
   if (!n.value().is_object()) {
     c.r.error(n, "expected a transform object, got " + describe(n.value()));
     return t;
@@ -126,7 +126,7 @@ void parseParams(ParseContext& c, const Node& item, GeometrySpec& g) {
 
 MaterialOverride parseMaterial(ParseContext& c, const Node& n) {
   MaterialOverride m;
-  c.r.object(n, {"kind", "alpha_cutoff", "base_color", "texture"});
+  c.r.object(n, suiteKeys("geometry.material"));
   if (n.has("kind")) m.kind = c.r.enumeration(n, "kind", MaterialKind::Opaque, kMaterialKinds);
   if (n.has("alpha_cutoff")) m.alphaCutoff = static_cast<float>(c.r.number(n, "alpha_cutoff", 0.5, 0.0, 1.0));
   if (Node bc = n.child("base_color"); !bc.missing()) {
@@ -142,7 +142,7 @@ MaterialOverride parseMaterial(ParseContext& c, const Node& n) {
 
 AnimationSpec parseAnimation(ParseContext& c, const Node& n, bool isGltf) {
   AnimationSpec a;
-  c.r.object(n, {"rigid", "vertex_wave", "clip"});
+  c.r.object(n, suiteKeys("geometry.animation"));
   if (Node rigid = n.child("rigid"); !rigid.missing() && c.r.array(rigid, 2, 10000)) {
     double lastT = -1.0;
     for (size_t i = 0; i < rigid.value().size(); ++i) {
@@ -151,13 +151,13 @@ AnimationSpec parseAnimation(ParseContext& c, const Node& n, bool isGltf) {
         c.r.error(k, "expected a keyframe object, got " + describe(k.value()));
         continue;
       }
-      RigidKey key{c.r.number(k, "t", 0.0, 0.0, 1e6, true), parseTransform(c, k, {"t"})};
+      RigidKey key{c.r.number(k, "t", 0.0, 0.0, 1e6, true), parseTransform(c, k, "geometry.animation.rigid")};
       if (i > 0 && key.t <= lastT) c.r.error(k.child("t"), "keyframe times must increase");
       lastT = key.t;
       a.rigid.push_back(key);
     }
   }
-  if (Node w = n.child("vertex_wave"); !w.missing() && c.r.object(w, {"amplitude", "wavelength", "speed", "axis", "direction"})) {
+  if (Node w = n.child("vertex_wave"); !w.missing() && c.r.object(w, suiteKeys("geometry.animation.vertex_wave"))) {
     VertexWave wave;
     wave.amplitude = static_cast<float>(c.r.number(w, "amplitude", 0.1, 0.0, 1e3));
     wave.wavelength = static_cast<float>(c.r.number(w, "wavelength", 1.0, 1e-4, 1e6));
@@ -169,7 +169,7 @@ AnimationSpec parseAnimation(ParseContext& c, const Node& n, bool isGltf) {
   if (Node clip = n.child("clip"); !clip.missing()) {
     if (!isGltf) {
       c.r.error(clip, "a clip animates a glTF file's nodes and skins; this item is procedural");
-    } else if (c.r.object(clip, {"name", "speed", "loop"})) {
+    } else if (c.r.object(clip, suiteKeys("geometry.animation.clip"))) {
       GltfClipSpec s;
       s.clip = c.r.string(clip, "name", "", true);
       s.speed = static_cast<float>(c.r.number(clip, "speed", 1.0, -100.0, 100.0));
@@ -213,7 +213,7 @@ std::vector<GeometrySpec> parseGeometry(ParseContext& c, const Node& n) {
   if (!c.r.array(n, 1, 4096)) return out;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node item = n.element(i);
-    if (!c.r.object(item, {"procedural", "params", "gltf", "transform", "instances", "lod", "material", "animation"})) continue;
+    if (!c.r.object(item, suiteKeys("geometry"))) continue;
     GeometrySpec g;
     g.where = {c.r.file(), item.path()};
     bool isProcedural = item.has("procedural");

@@ -1,6 +1,6 @@
 // The `lights` array of a scenario: the talk's four light types, each optionally keyframed.
+#include "shadowbench/scene/suite_keys.h"
 #include "suite_parse_internal.h"
-
 
 namespace sb::detail {
 
@@ -10,17 +10,23 @@ constexpr double kMaxDistance = 1e7;
 constexpr EnumName<LightType> kLightTypes[] = {
     {"directional", LightType::Directional}, {"spot", LightType::Spot}, {"point", LightType::Point}, {"rect", LightType::Rect}};
 
+std::string_view nameOf(LightType t) {
+  for (const auto& e : kLightTypes)
+    if (e.value == t) return e.name;
+  return "?";
+}
+
 void parseFields(ParseContext& c, const Node& n, Light& l) {
   Reader& r = c.r;
   switch (l.type) {
     case LightType::Directional:
-      r.object(n, {"type", "direction", "angular_diameter_deg", "keyframes"});
+      r.object(n, suiteKeys("light.directional"));
       l.direction = r.direction(n, "direction", l.direction, true);
       // The sun is 0.53 degrees; beyond 30 the cone sampling stops meaning "a distant light".
       l.angularDiameterDeg = static_cast<float>(r.number(n, "angular_diameter_deg", 0.0, 0.0, 30.0));
       break;
     case LightType::Spot: {
-      r.object(n, {"type", "position", "direction", "inner_cone_deg", "outer_cone_deg", "radius", "range", "keyframes"});
+      r.object(n, suiteKeys("light.spot"));
       l.position = r.vec3(n, "position", l.position, true);
       l.direction = r.direction(n, "direction", l.direction, true);
       double outer = r.number(n, "outer_cone_deg", 45.0, 0.1, 89.9);
@@ -33,13 +39,13 @@ void parseFields(ParseContext& c, const Node& n, Light& l) {
       break;
     }
     case LightType::Point:
-      r.object(n, {"type", "position", "radius", "range", "keyframes"});
+      r.object(n, suiteKeys("light.point"));
       l.position = r.vec3(n, "position", l.position, true);
       l.radius = static_cast<float>(r.number(n, "radius", 0.0, 0.0, kMaxDistance));
       l.range = static_cast<float>(r.number(n, "range", 100.0, 1e-3, kMaxDistance));
       break;
     case LightType::Rect: {
-      r.object(n, {"type", "position", "direction", "up", "size", "cone_deg", "range", "keyframes"});
+      r.object(n, suiteKeys("light.rect"));
       l.position = r.vec3(n, "position", l.position, true);
       l.direction = r.direction(n, "direction", l.direction, true);
       l.up = r.direction(n, "up", glm::vec3(0, 0, 1), false);
@@ -70,12 +76,11 @@ void parseKeyframes(ParseContext& c, const Node& n, LightTrack& track) {
   if (keys.missing() || !c.r.array(keys, 2, 10000)) return;
   bool positional = track.base.type != LightType::Directional;
   bool directed = track.base.type != LightType::Point;
+  const std::string keyframeKind = "light." + std::string(nameOf(track.base.type)) + ".keyframes";
   double lastT = -1e300;
   for (size_t i = 0; i < keys.value().size(); ++i) {
     Node k = keys.element(i);
-    if (positional && directed) c.r.object(k, {"t", "position", "direction"});
-    else if (positional) c.r.object(k, {"t", "position"});
-    else c.r.object(k, {"t", "direction"});
+    c.r.object(k, suiteKeys(keyframeKind));
     if (!k.isObject()) continue;
     LightKey key{c.r.number(k, "t", 0.0, 0.0, 1e6, true), track.base};
     if (key.t <= lastT && i > 0) c.r.error(k.child("t"), "keyframe times must increase");

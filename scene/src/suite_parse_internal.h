@@ -15,7 +15,8 @@ struct ParseContext {
 
 std::vector<LightTrack> parseLights(ParseContext& c, const Node& n);
 std::vector<GeometrySpec> parseGeometry(ParseContext& c, const Node& n);
-Transform parseTransform(ParseContext& c, const Node& n, std::initializer_list<std::string_view> extraKeys = {});
+// `kind`: the suiteKeys() kind of the object, "transform" or a keyframe that adds its time.
+Transform parseTransform(ParseContext& c, const Node& n, std::string_view kind = "transform");
 // Resolves an asset path written in the suite; reports a missing file or one outside the root.
 std::filesystem::path resolveAsset(ParseContext& c, const Node& n, const std::string& written);
 

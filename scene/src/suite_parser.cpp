@@ -3,6 +3,7 @@
 #include "shadowbench/scene/suite_parser.h"
 
 #include "shadowbench/scene/metric_catalogue.h"
+#include "shadowbench/scene/suite_keys.h"
 #include "suite_parse_internal.h"
 
 #include <algorithm>
@@ -102,7 +103,7 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
     c.r.error(childPath(n.path(), "camera"), "missing required camera");
     return cam;
   }
-  if (!c.r.object(n, {"eye", "target", "up", "fov_y_deg", "near", "far", "path"})) return cam;
+  if (!c.r.object(n, suiteKeys("camera"))) return cam;
   cam.nearZ = static_cast<float>(c.r.number(n, "near", cam.nearZ, 1e-5, 1e5));
   cam.farZ = static_cast<float>(c.r.number(n, "far", cam.farZ, 1e-3, 1e8));
   if (cam.farZ <= cam.nearZ) c.r.error(n.child("far"), "far must be greater than near");
@@ -119,7 +120,7 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
   CameraPose prev{};
   for (size_t i = 0; i < path.value().size(); ++i) {
     Node k = path.element(i);
-    if (!c.r.object(k, {"t", "eye", "target", "up", "fov_y_deg"})) continue;
+    if (!c.r.object(k, suiteKeys("camera.path"))) continue;
     CameraKey key{c.r.number(k, "t", 0.0, 0.0, 1e6, true), parsePose(c, k, prev)};
     if (!cam.keys.empty() && key.t <= cam.keys.back().t) c.r.error(k.child("t"), "path times must increase");
     prev = key.pose;
@@ -131,7 +132,7 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
 
 void parseJitter(ParseContext& c, const Node& s, Scenario& sc) {
   Node n = s.child("jitter");
-  if (n.missing() || !c.r.object(n, {"sequence", "length"})) return;
+  if (n.missing() || !c.r.object(n, suiteKeys("jitter"))) return;
   sc.jitter = c.r.enumeration(n, "sequence", JitterSequence::None, kJitterSequences);
   sc.jitterLength = c.r.integer(n, "length", sc.jitterLength, 1, 1024);
 }
@@ -140,28 +141,27 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
   RendererSettings rs;
   Reader& r = c.r;
   if (n.missing() ||
-      !r.object(n, {"depth_mode", "tile_size", "rays_per_pixel", "seed_frame_index", "normal_offset", "adaptive", "denoiser",
-                    "shadow_maps", "debug"}))
+      !r.object(n, suiteKeys("renderer")))
     return rs;
   rs.depthMode = r.enumeration(n, "depth_mode", rs.depthMode, kDepthModes);
   rs.tileSize = r.integer(n, "tile_size", rs.tileSize, 1, 256);
   rs.raysPerPixel = r.integer(n, "rays_per_pixel", rs.raysPerPixel, 1, 64);
   rs.seedFrameIndex = r.boolean(n, "seed_frame_index", rs.seedFrameIndex);
   rs.normalOffset = static_cast<float>(r.number(n, "normal_offset", rs.normalOffset, 0.0, 10.0));
-  if (Node a = n.child("adaptive"); !a.missing() && r.object(a, {"enabled", "include_center", "visibility_threshold", "hit_t_threshold"})) {
+  if (Node a = n.child("adaptive"); !a.missing() && r.object(a, suiteKeys("renderer.adaptive"))) {
     rs.adaptive.enabled = r.boolean(a, "enabled", rs.adaptive.enabled);
     rs.adaptive.includeCenter = r.boolean(a, "include_center", rs.adaptive.includeCenter);
     rs.adaptive.visibilityThreshold = static_cast<float>(r.number(a, "visibility_threshold", rs.adaptive.visibilityThreshold, 0.0, 1.0));
     rs.adaptive.hitTThreshold = static_cast<float>(r.number(a, "hit_t_threshold", rs.adaptive.hitTThreshold, 0.0, 1e3));
   }
-  if (Node d = n.child("denoiser"); !d.missing() && r.object(d, {"enabled", "radius", "edge_stopping", "depth_sigma", "normal_sigma"})) {
+  if (Node d = n.child("denoiser"); !d.missing() && r.object(d, suiteKeys("renderer.denoiser"))) {
     rs.denoiser.enabled = r.boolean(d, "enabled", rs.denoiser.enabled);
     rs.denoiser.radius = r.integer(d, "radius", rs.denoiser.radius, 1, 32);
     rs.denoiser.edgeStopping = r.boolean(d, "edge_stopping", rs.denoiser.edgeStopping);
     rs.denoiser.depthSigma = static_cast<float>(r.number(d, "depth_sigma", rs.denoiser.depthSigma, 1e-6, 1e3));
     rs.denoiser.normalSigma = static_cast<float>(r.number(d, "normal_sigma", rs.denoiser.normalSigma, 1e-6, 1e3));
   }
-  if (Node m = n.child("shadow_maps"); !m.missing() && r.object(m, {"cascades", "ray_traced_distance", "resolution"})) {
+  if (Node m = n.child("shadow_maps"); !m.missing() && r.object(m, suiteKeys("renderer.shadow_maps"))) {
     rs.shadowMaps.cascades = r.integer(m, "cascades", rs.shadowMaps.cascades, 0, 4);
     rs.shadowMaps.rayTracedDistance = static_cast<float>(r.number(m, "ray_traced_distance", rs.shadowMaps.rayTracedDistance, 0.0, 1e6));
     rs.shadowMaps.resolution = r.integer(m, "resolution", rs.shadowMaps.resolution, 128, 8192);
@@ -169,8 +169,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
       r.error(childPath(m.path(), "ray_traced_distance"), "with shadow-map cascades, give the distance up to which shadows are ray traced");
     }
   }
-  if (Node d = n.child("debug"); !d.missing() && r.object(d, {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale",
-                                                                   "history_weight", "delay_ms"})) {
+  if (Node d = n.child("debug"); !d.missing() && r.object(d, suiteKeys("renderer.debug"))) {
     rs.debug.alphaTest = r.boolean(d, "alpha_test", rs.debug.alphaTest);
     rs.debug.translucentLayerWeight = static_cast<float>(r.number(d, "translucent_layer_weight", rs.debug.translucentLayerWeight, 0.0, 1.0));
     rs.debug.adaptivePhase2Never = r.boolean(d, "adaptive_phase2_never", rs.debug.adaptivePhase2Never);
@@ -181,7 +180,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
         r.error(delay, "expected an object of pass name to milliseconds, got " + describe(delay.value()));
       } else {
         for (const auto& [pass, v] : delay.value().items()) {
-          const auto& names = passNames();
+          const KeyList& names = suiteKeys("renderer.debug.delay_ms");
           if (std::find(names.begin(), names.end(), pass) == names.end()) {
             r.error(childPath(delay.path(), pass), "unknown pass \"" + pass + "\"");
             continue;
@@ -196,7 +195,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
 
 ReferenceSettings parseReference(ParseContext& c, const Node& n, uint32_t frames) {
   ReferenceSettings ref;
-  if (n.missing() || !c.r.object(n, {"samples_per_pixel", "mode", "frames", "hit_t_samples"})) return ref;
+  if (n.missing() || !c.r.object(n, suiteKeys("reference"))) return ref;
   ref.samplesPerPixel = c.r.integer(n, "samples_per_pixel", ref.samplesPerPixel, 1, 65536);
   ref.mode = c.r.enumeration(n, "mode", ref.mode, kReferenceModes);
   ref.hitTSamples = c.r.integer(n, "hit_t_samples", std::min(ref.hitTSamples, ref.samplesPerPixel), 0, ref.samplesPerPixel);
@@ -215,7 +214,7 @@ ReferenceSettings parseReference(ParseContext& c, const Node& n, uint32_t frames
 
 SeedSettings parseSeeds(ParseContext& c, const Node& n) {
   SeedSettings s;
-  if (n.missing() || !c.r.object(n, {"base", "offsets"})) return s;
+  if (n.missing() || !c.r.object(n, suiteKeys("seeds"))) return s;
   s.base = c.r.integer(n, "base", s.base, 0, UINT32_MAX);
   if (Node o = n.child("offsets"); !o.missing()) {
     std::vector<double> v = c.r.numbers(o, 1, 64, 0, 1e6);
@@ -232,7 +231,7 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario&
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node g = n.element(i);
-    if (!c.r.object(g, {"name", "metric", "pass", "buffer", "region", "light", "comparison", "threshold"})) {
+    if (!c.r.object(g, suiteKeys("gate"))) {
       if (!g.isObject()) c.r.error(g, "expected a gate object, got " + describe(g.value()));
       continue;
     }
@@ -277,7 +276,7 @@ std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node k = n.element(i);
-    if (!c.r.object(k, {"name", "vary", "values", "x", "y"})) {
+    if (!c.r.object(k, suiteKeys("curve"))) {
       if (!k.isObject()) c.r.error(k, "expected a curve object, got " + describe(k.value()));
       continue;
     }
@@ -314,7 +313,7 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node k = n.element(i);
-    if (!c.r.object(k, {"name", "description", "set", "expect_fail"})) {
+    if (!c.r.object(k, suiteKeys("control"))) {
       if (!k.isObject()) c.r.error(k, "expected a control object, got " + describe(k.value()));
       continue;
     }
@@ -330,7 +329,7 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
     } else if (!set.value().is_object() || set.value().empty()) {
       c.r.error(set, "expected a non-empty object of scenario settings, got " + describe(set.value()));
     } else {
-      for (std::string_view forbidden : {"name", "description", "gates", "curves", "known_bad"}) {
+      for (std::string_view forbidden : controlFixedKeys()) {
         if (set.has(forbidden)) c.r.error(set.child(forbidden), "a control changes how the scenario renders, not its " + std::string(forbidden));
       }
       ctl.set = set.value();
@@ -361,8 +360,7 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   Reader& r = c.r;
   Scenario sc;
   sc.where = {r.file(), s.path()};
-  r.object(s, {"name", "description", "tags", "resolution", "frames", "warmup_frames", "frame_rate", "time_limit_s", "camera",
-               "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"});
+  r.object(s, suiteKeys("scenario"));
   sc.name = r.string(s, "name", "", true);
   if (!sc.name.empty() && !validName(sc.name)) {
     r.error(s.child("name"), "names may hold letters, digits, '_', '.' and '-', and start with a letter or digit");
@@ -454,7 +452,7 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     d.error(displayName, "", "expected a suite object at the top level, got " + describe(doc));
     return suite;
   }
-  r.object(top, {"$schema", "schema_version", "name", "description", "defaults", "scenarios"});
+  r.object(top, suiteKeys("suite"));
   r.integer(top, "schema_version", 1, 1, 1);
   suite.name = r.string(top, "name", fs::path(displayName).stem().string());
   suite.description = r.string(top, "description", "");
@@ -464,7 +462,7 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     defaults = {};
   }
   if (!defaults.missing()) {
-    for (std::string_view k : {"name", "description", "known_bad"}) {
+    for (std::string_view k : scenarioOnlyKeys()) {
       if (defaults.has(k)) r.error(defaults.child(k), std::string(k) + " is per scenario and cannot be a default");
     }
   }

@@ -1,0 +1,59 @@
+#include "shadowbench/scene/suite_keys.h"
+
+#include "shadowbench/scene/metric_catalogue.h"
+
+namespace sb {
+
+const std::map<std::string_view, KeyList>& suiteKeys() {
+  static const std::map<std::string_view, KeyList> kKeys = {
+      {"suite", {"$schema", "schema_version", "name", "description", "defaults", "scenarios"}},
+      {"scenario", {"name", "description", "tags", "resolution", "frames", "warmup_frames", "frame_rate", "time_limit_s", "camera",
+                    "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"}},
+      {"camera", {"eye", "target", "up", "fov_y_deg", "near", "far", "path"}},
+      {"camera.path", {"t", "eye", "target", "up", "fov_y_deg"}},
+      {"jitter", {"sequence", "length"}},
+      {"light.directional", {"type", "direction", "angular_diameter_deg", "keyframes"}},
+      {"light.directional.keyframes", {"t", "direction"}},
+      {"light.spot", {"type", "position", "direction", "inner_cone_deg", "outer_cone_deg", "radius", "range", "keyframes"}},
+      {"light.spot.keyframes", {"t", "position", "direction"}},
+      {"light.point", {"type", "position", "radius", "range", "keyframes"}},
+      {"light.point.keyframes", {"t", "position"}},
+      {"light.rect", {"type", "position", "direction", "up", "size", "cone_deg", "range", "keyframes"}},
+      {"light.rect.keyframes", {"t", "position", "direction"}},
+      {"geometry", {"procedural", "params", "gltf", "transform", "instances", "lod", "material", "animation"}},
+      {"transform", {"translation", "rotation_deg", "rotation_quat", "scale"}},
+      {"geometry.material", {"kind", "alpha_cutoff", "base_color", "texture"}},
+      {"geometry.animation", {"rigid", "vertex_wave", "clip"}},
+      {"geometry.animation.rigid", {"t", "translation", "rotation_deg", "rotation_quat", "scale"}},
+      {"geometry.animation.vertex_wave", {"amplitude", "wavelength", "speed", "axis", "direction"}},
+      {"geometry.animation.clip", {"name", "speed", "loop"}},
+      {"renderer", {"depth_mode", "tile_size", "rays_per_pixel", "seed_frame_index", "normal_offset", "adaptive", "denoiser",
+                    "shadow_maps", "debug"}},
+      {"renderer.adaptive", {"enabled", "include_center", "visibility_threshold", "hit_t_threshold"}},
+      {"renderer.denoiser", {"enabled", "radius", "edge_stopping", "depth_sigma", "normal_sigma"}},
+      {"renderer.shadow_maps", {"cascades", "ray_traced_distance", "resolution"}},
+      {"renderer.debug", {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale", "history_weight",
+                          "delay_ms"}},
+      {"renderer.debug.delay_ms", passNames()},
+      {"reference", {"samples_per_pixel", "mode", "frames", "hit_t_samples"}},
+      {"seeds", {"base", "offsets"}},
+      {"gate", {"name", "metric", "pass", "buffer", "region", "light", "comparison", "threshold"}},
+      {"curve", {"name", "vary", "values", "x", "y"}},
+      {"control", {"name", "description", "set", "expect_fail"}},
+  };
+  return kKeys;
+}
+
+const KeyList& suiteKeys(std::string_view kind) { return suiteKeys().at(kind); }
+
+const KeyList& scenarioOnlyKeys() {
+  static const KeyList kKeys = {"name", "description", "known_bad"};
+  return kKeys;
+}
+
+const KeyList& controlFixedKeys() {
+  static const KeyList kKeys = {"name", "description", "gates", "curves", "known_bad"};
+  return kKeys;
+}
+
+}  // namespace sb
