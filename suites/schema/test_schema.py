@@ -38,6 +38,14 @@ BREAKS = {
     "bad_name": lambda s: s.update(name="has space"),
     "lod_too_high": lambda s: s["geometry"][0].update(lod=9),
     "delay_unknown_pass": lambda s: s.update(renderer={"debug": {"delay_ms": {"raytrace": 1}}}),
+    "unknown_generator": lambda s: s["geometry"][0].update(procedural="teapot"),
+    "unknown_generator_param": lambda s: s["geometry"][0].update(params={"panes": 2}),
+    "generator_param_range": lambda s: s["geometry"][0].update(params={"cells": 0}),
+    "generator_param_integer": lambda s: s["geometry"][0].update(params={"posts": 2.5}),
+    "control_sets_gates": lambda s: s.update(known_bad=[{"name": "x", "description": "d", "set": {"gates": []}}]),
+    "light_keyframe_key_of_another_type": lambda s: s["lights"][0].update(
+        keyframes=[{"t": 0, "position": [0, 1, 0]}, {"t": 1, "direction": [0, -1, 0]}]),
+    "camera_path_and_fov": lambda s: s.update(camera={"fov_y_deg": 40, "path": [{"t": 0, "eye": [0, 1, 0], "target": [0, 0, 0]}]}),
 }
 
 
@@ -56,6 +64,18 @@ class SuiteSchema(unittest.TestCase):
 
     def test_base_is_valid(self):
         self.assertTrue(self.validator.is_valid({"scenarios": [BASE]}))
+
+    def test_defaults_may_supply_what_a_scenario_leaves_out(self):
+        # Objects merge key by key: a scenario's camera may change only the field of view.
+        scenario = {k: v for k, v in BASE.items() if k != "camera"}
+        scenario["camera"] = {"fov_y_deg": 30}
+        suite = {"defaults": {"camera": BASE["camera"]}, "scenarios": [scenario]}
+        self.assertEqual([e.message for e in self.validator.iter_errors(suite)], [])
+
+    def test_defaults_cannot_hold_per_scenario_keys(self):
+        for key in ["name", "description", "known_bad"]:
+            with self.subTest(key=key):
+                self.assertFalse(self.validator.is_valid({"defaults": {key: BASE.get(key, [])}, "scenarios": [BASE]}))
 
     def test_malformed_scenarios_are_rejected(self):
         for label, brk in BREAKS.items():
