@@ -22,6 +22,7 @@ add_library(shadowbench_scene
   src/parse_lights.cpp
   src/parse_geometry.cpp
   src/suite_keys.cpp
+  src/settings_in_use.cpp
   src/suite_parser.cpp
   src/scenario_json.cpp
   src/build_scene.cpp

@@ -35,13 +35,6 @@ RegionOptions regionOptions(const Scenario& s, const MeasureOptions& o) {
   return r;
 }
 
-bool stillScenario(const Scenario& s) {
-  return !s.camera.moving() && std::none_of(s.lights.begin(), s.lights.end(), [](const LightTrack& l) { return !l.keys.empty(); }) &&
-         std::all_of(s.geometry.begin(), s.geometry.end(), [](const GeometrySpec& g) {
-           return g.animation.rigid.empty() && !g.animation.vertexWave && !g.animation.gltf;
-         });
-}
-
 // Averages per-frame values, or takes the largest for the metrics that are maxima by definition.
 void accumulate(MetricMap& out, const std::string& key, const std::vector<MetricValue>& perFrame, bool isMax) {
   double acc = isMax ? -1e300 : 0.0;
@@ -106,7 +99,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
 void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   if (m.references.empty() || m.frames.empty()) return;
   const ReferenceFrame& ref = m.references.begin()->second;
-  bool still = stillScenario(s);
+  bool still = s.still();
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     std::string channel = "V." + std::to_string(light);
     const std::vector<float>* refV = ref.buffers.find(channel);
@@ -143,7 +136,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
 void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   if (m.references.empty() || m.frames.size() < 2) return;
   const ReferenceFrame& first = m.references.begin()->second;
-  bool still = stillScenario(s);
+  bool still = s.still();
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     const std::vector<float>* refV = first.buffers.find("V." + std::to_string(light));
     if (!refV) continue;
@@ -175,7 +168,7 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
 void lag(const Scenario& s, const Measurements& m, MetricMap& out) {
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     std::string key = metricKey("lag_frames", BufferName::Visibility, Region::All, light);
-    if (stillScenario(s)) {
+    if (s.still()) {
       out[key] = MetricValue::none("nothing moves in this scenario: no lag to measure");
       continue;
     }

@@ -1,9 +1,12 @@
 #pragma once
 // Pieces of the suite parser shared between its files.
 #include "json_reader.h"
+#include "shadowbench/scene/metric_catalogue.h"
 #include "shadowbench/scene/scenario.h"
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace sb::detail {
 
@@ -21,5 +24,19 @@ Transform parseTransform(ParseContext& c, const Node& n, std::string_view kind =
 std::filesystem::path resolveAsset(ParseContext& c, const Node& n, const std::string& written);
 
 extern const EnumName<MaterialKind> kMaterialKinds[3];
+
+// Settings in use (settings_in_use.cpp): refuses renderer values nothing would read; `top` is the
+// path of the layer being parsed (a scenario's own, or a control's patch).
+void refuseUnusedRendererSettings(Reader& r, const Node& renderer, const RendererSettings& rs, const std::string& top);
+// Why no pass of this scenario writes buffer `b`; nothing when one does. `scenario` is its node.
+std::optional<std::string> unwrittenBuffer(const Node& scenario, const Scenario& sc, BufferName b);
+// What keeps every run of the scenario from measuring metric `m` on `b`, `region` and `light`, and
+// the gate field to report it at; nothing when a run measures it.
+struct Unmeasured {
+  std::string_view field;
+  std::string why;
+};
+std::optional<Unmeasured> unmeasured(const Node& scenario, const Scenario& sc, const MetricInfo& m, BufferName b, Region region,
+                                     int light);
 
 }  // namespace sb::detail

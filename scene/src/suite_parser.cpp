@@ -38,6 +38,10 @@ constexpr EnumName<Region> kRegions[] = {{"all", Region::All},
 constexpr EnumName<BufferName> kBuffers[] = {
     {"visibility", BufferName::Visibility}, {"denoised", BufferName::Denoised}, {"final", BufferName::Final},
     {"accumulated", BufferName::Accumulated}};
+// The names a gate is offered: "final" stays in the format for TAA's output, but no pass writes it yet,
+// so it is read only to be refused with that reason (unwrittenBuffer).
+constexpr EnumName<BufferName> kGateBuffers[] = {
+    {"visibility", BufferName::Visibility}, {"denoised", BufferName::Denoised}, {"accumulated", BufferName::Accumulated}};
 constexpr EnumName<CurveSweep> kCurveSweeps[] = {{"rays_per_pixel", CurveSweep::RaysPerPixel}};
 
 // Names become file names and URL parts: letters, digits, '_', '.', '-', not starting with a symbol.
@@ -52,6 +56,19 @@ std::string_view nameOf(const EnumName<E> (&names)[N], E v) {
   for (const auto& e : names)
     if (e.value == v) return e.name;
   return "?";
+}
+
+template <class E, size_t N>
+std::optional<E> valueOf(const EnumName<E> (&names)[N], std::string_view name) {
+  for (const auto& e : names)
+    if (e.name == name) return e.value;
+  return std::nullopt;
+}
+
+BufferName parseBuffer(Reader& r, const Node& parent) {
+  Node b = parent.child("buffer");
+  if (!b.missing() && b.value() == "final") return BufferName::Final;
+  return r.enumeration(parent, "buffer", BufferName::Visibility, kGateBuffers);
 }
 
 void parseResolution(Reader& r, const Node& s, Scenario& sc) {
@@ -137,7 +154,7 @@ void parseJitter(ParseContext& c, const Node& s, Scenario& sc) {
   sc.jitterLength = c.r.integer(n, "length", sc.jitterLength, 1, 1024);
 }
 
-RendererSettings parseRenderer(ParseContext& c, const Node& n) {
+RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string& top) {
   RendererSettings rs;
   Reader& r = c.r;
   if (n.missing() ||
@@ -190,6 +207,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
       }
     }
   }
+  refuseUnusedRendererSettings(r, n, rs, top);
   return rs;
 }
 
@@ -225,7 +243,9 @@ SeedSettings parseSeeds(ParseContext& c, const Node& n) {
   return s;
 }
 
-std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario& sc) {
+// `measured`: refuse a gate no run of the scenario measures. A control's patched scenario is parsed
+// without it: its gates are the scenario's, checked there, and the patch in checkControlGates.
+std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
   std::vector<GateSpec> out;
   if (n.missing() || !c.r.array(n, 0, 256)) return out;
   std::set<std::string> names;
@@ -249,12 +269,15 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario&
       const auto& passes = passNames();
       if (std::find(passes.begin(), passes.end(), gate.pass) == passes.end()) c.r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
     }
-    gate.buffer = c.r.enumeration(g, "buffer", gate.buffer, kBuffers);
+    gate.buffer = parseBuffer(c.r, g);
     gate.region = c.r.enumeration(g, "region", gate.region, kRegions);
     gate.light = static_cast<int>(c.r.signedInteger(g, "light", -1, -1, static_cast<int64_t>(sc.lights.size()) - 1));
     gate.comparison = c.r.enumeration(g, "comparison", gate.comparison, kComparisons);
     double lo = gate.comparison == Comparison::Baseline ? 0.0 : -1e300;
     gate.threshold = c.r.number(g, "threshold", 0.0, lo, 1e300, true);
+    if (auto u = info && measured ? unmeasured(s, sc, *info, gate.buffer, gate.region, gate.light) : std::nullopt) {
+      c.r.error(g.has(u->field) ? g.child(u->field) : g.child("metric"), u->why);
+    }
     std::string def = gate.metric + (gate.pass.empty() ? "" : "/" + gate.pass) + "/" +
                       std::string(nameOf(kBuffers, gate.buffer)) + "/" + std::string(nameOf(kRegions, gate.region));
     gate.name = c.r.string(g, "name", def);
@@ -270,7 +293,27 @@ bool knownMetricKey(const std::string& key) {
   return findMetric(head) != nullptr;
 }
 
-std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
+// An image or temporal key names its buffer second (metric/buffer/region/light<i>): one no run of the
+// scenario writes is refused, as a gate on it is.
+void checkCurveKey(ParseContext& c, const Node& s, const Node& axis, const std::string& key, const Scenario& sc) {
+  std::vector<std::string> parts;
+  for (size_t at = 0; at != std::string::npos;) {
+    size_t slash = key.find('/', at);
+    parts.push_back(key.substr(at, slash == std::string::npos ? slash : slash - at));
+    at = slash == std::string::npos ? slash : slash + 1;
+  }
+  const MetricInfo* info = findMetric(parts[0]);
+  if (parts.size() < 2 || (info->kind != MetricKind::Image && info->kind != MetricKind::Temporal)) return;
+  std::optional<BufferName> buffer = valueOf(kBuffers, parts[1]);
+  if (!buffer) {
+    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised or accumulated), got \"" + parts[1] + "\"");
+    return;
+  }
+  Region region = parts.size() > 2 ? valueOf(kRegions, parts[2]).value_or(Region::All) : Region::All;
+  if (auto u = unmeasured(s, sc, *info, *buffer, region, -1)) c.r.error(axis, "\"" + key + "\": " + u->why);
+}
+
+std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
   std::vector<CurveSpec> out;
   if (n.missing() || !c.r.array(n, 0, 16)) return out;
   std::set<std::string> names;
@@ -298,6 +341,7 @@ std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
     for (const char* axis : {"x", "y"}) {
       std::string key = c.r.string(k, axis, "", true);
       if (!key.empty() && !knownMetricKey(key)) c.r.error(k.child(axis), "\"" + key + "\" does not start with a metric name (docs/metrics.md lists them)");
+      else if (!key.empty() && measured) checkCurveKey(c, s, k.child(axis), key, sc);
       (std::string_view(axis) == "x" ? curve.x : curve.y) = key;
     }
     out.push_back(std::move(curve));
@@ -306,6 +350,21 @@ std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
 }
 
 Scenario parseScenario(ParseContext& c, const Node& s, bool withControls);
+
+// A control is judged on its expect_fail gates (or on all): one its patch keeps from being measured
+// would leave the control inconclusive on every run, so the patch is refused, naming the gate.
+void checkControlGates(ParseContext& c, const Node& set, const Node& patched, const Node& scenario, const Scenario& sc,
+                       const ControlSpec& ctl) {
+  for (const GateSpec& g : sc.gates) {
+    const auto& names = ctl.expectFail;
+    const bool judged = names.empty() || std::find(names.begin(), names.end(), g.name) != names.end();
+    const MetricInfo* info = findMetric(g.metric);
+    // A gate the scenario itself cannot measure is reported there.
+    if (!judged || !info || unmeasured(scenario, sc, *info, g.buffer, g.region, g.light)) continue;
+    if (auto u = unmeasured(patched, *ctl.scenario, *info, g.buffer, g.region, g.light))
+      c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + u->why);
+  }
+}
 
 std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Node& scenario, const Scenario& sc) {
   std::vector<ControlSpec> out;
@@ -323,7 +382,7 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
     ctl.description = c.r.string(k, "description", "", true);
     if (!ctl.name.empty() && !validName(ctl.name)) c.r.error(k.child("name"), "names may hold letters, digits, '_', '.' and '-'");
     if (!ctl.name.empty() && !names.insert(ctl.name).second) c.r.error(k.child("name"), "control \"" + ctl.name + "\" is defined twice");
-    Node set = k.child("set");
+    Node set = k.child("set"), patched;
     if (set.missing()) {
       c.r.error(childPath(k.path(), "set"), "missing required \"set\": the settings that bring the defect back");
     } else if (!set.value().is_object() || set.value().empty()) {
@@ -336,7 +395,8 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
       // The patched scenario is parsed in full, so a bad patch is reported where it is written.
       std::vector<Layer> layers{{&set.value(), set.path()}};
       layers.insert(layers.end(), scenario.layers().begin(), scenario.layers().end());
-      ctl.scenario = std::make_shared<Scenario>(parseScenario(c, Node(std::move(layers)), false));
+      patched = Node(std::move(layers));
+      ctl.scenario = std::make_shared<Scenario>(parseScenario(c, patched, false));
     }
     if (Node e = k.child("expect_fail"); !e.missing() && c.r.array(e, 1, 256)) {
       for (size_t j = 0; j < e.value().size(); ++j) {
@@ -351,6 +411,7 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
         ctl.expectFail.push_back(gname);
       }
     }
+    if (ctl.scenario) checkControlGates(c, set, patched, scenario, sc, ctl);
     out.push_back(std::move(ctl));
   }
   return out;
@@ -385,11 +446,11 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   else sc.lights = parseLights(c, l);
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
-  sc.renderer = parseRenderer(c, s.child("renderer"));
+  sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
-  sc.gates = parseGates(c, s.child("gates"), sc);
-  sc.curves = parseCurves(c, s.child("curves"));
+  sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);
+  sc.curves = parseCurves(c, s, s.child("curves"), sc, withControls);
   // A control's own scenario is the patched one; it has no controls of its own.
   if (withControls) sc.knownBad = parseControls(c, s.child("known_bad"), s, sc);
   return sc;
@@ -521,6 +582,13 @@ Suite loadSuite(const fs::path& file) {
 
 glm::vec2 Scenario::jitterOfFrame(uint32_t k) const {
   return jitter == JitterSequence::Halton23 ? haltonJitter(k, jitterLength) : glm::vec2(0.0f);
+}
+
+bool Scenario::still() const {
+  return !camera.moving() && std::none_of(lights.begin(), lights.end(), [](const LightTrack& l) { return !l.keys.empty(); }) &&
+         std::all_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) {
+           return g.animation.rigid.empty() && !g.animation.vertexWave && !g.animation.gltf;
+         });
 }
 
 std::string_view toString(DepthMode v) { return nameOf(kDepthModes, v); }

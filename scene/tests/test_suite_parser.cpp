@@ -167,6 +167,34 @@ const Case kCases[] = {
      "expected true or false, got \"yes\""},
     {"cascades_without_distance", R"({"renderer": {"shadow_maps": {"cascades": 2}}})", true,
      "scenarios[0].renderer.shadow_maps.ray_traced_distance", "give the distance"},
+    {"shadow_map_cascades", R"({"renderer": {"shadow_maps": {"cascades": 2, "ray_traced_distance": 40}}})", true,
+     "scenarios[0].renderer.shadow_maps.cascades", "shadow maps are not implemented yet"},
+    {"shadow_map_distance_unused", R"({"renderer": {"shadow_maps": {"ray_traced_distance": 40}}})", true,
+     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "has no effect: shadow maps are not implemented yet"},
+    {"shadow_map_resolution_unused", R"({"renderer": {"shadow_maps": {"resolution": 512}}})", true,
+     "scenarios[0].renderer.shadow_maps.resolution", "has no effect: shadow maps are not implemented yet"},
+    {"adaptive_threshold_while_off", R"({"renderer": {"adaptive": {"hit_t_threshold": 0.25}}})", true,
+     "scenarios[0].renderer.adaptive.hit_t_threshold", "has no effect with adaptive sampling off (renderer.adaptive.enabled is false by default)"},
+    {"adaptive_include_center_while_off", R"({"renderer": {"adaptive": {"enabled": false, "include_center": true}}})", true,
+     "scenarios[0].renderer.adaptive.include_center", "renderer.adaptive.enabled is false at scenarios[0].renderer.adaptive.enabled"},
+    {"adaptive_visibility_threshold_while_off", R"({"renderer": {"adaptive": {"visibility_threshold": 0.2}}})", true,
+     "scenarios[0].renderer.adaptive.visibility_threshold", "has no effect with adaptive sampling off"},
+    {"phase2_never_while_adaptive_off", R"({"renderer": {"debug": {"adaptive_phase2_never": true}}})", true,
+     "scenarios[0].renderer.debug.adaptive_phase2_never", "has no effect with adaptive sampling off"},
+    {"rays_per_pixel_with_adaptive", R"({"renderer": {"rays_per_pixel": 4, "adaptive": {"enabled": true}}})", true,
+     "scenarios[0].renderer.rays_per_pixel", "has no effect with adaptive sampling, which casts one ray a pixel"},
+    {"threshold_with_phase2_never", R"({"renderer": {"adaptive": {"enabled": true, "visibility_threshold": 0.2}, "debug": {"adaptive_phase2_never": true}}})",
+     true, "scenarios[0].renderer.adaptive.visibility_threshold", "phase 2, which reads it, never runs"},
+    {"denoiser_radius_while_off", R"({"renderer": {"denoiser": {"radius": 8}}})", true, "scenarios[0].renderer.denoiser.radius",
+     "has no effect with the denoiser off (renderer.denoiser.enabled is false by default)"},
+    {"denoiser_edge_stopping_while_off", R"({"renderer": {"denoiser": {"edge_stopping": false}}})", true,
+     "scenarios[0].renderer.denoiser.edge_stopping", "has no effect with the denoiser off"},
+    {"depth_sigma_without_edge_stopping", R"({"renderer": {"denoiser": {"enabled": true, "edge_stopping": false, "depth_sigma": 0.5}}})", true,
+     "scenarios[0].renderer.denoiser.depth_sigma", "has no effect without edge stopping"},
+    {"normal_sigma_while_denoiser_off", R"({"renderer": {"denoiser": {"normal_sigma": 0.5}}})", true,
+     "scenarios[0].renderer.denoiser.normal_sigma", "has no effect with the denoiser off"},
+    {"control_sets_unused_radius", R"({"known_bad": [{"name": "r", "description": "d", "set": {"renderer": {"denoiser": {"radius": 2}}}}]})",
+     true, "scenarios[0].known_bad[0].set.renderer.denoiser.radius", "has no effect with the denoiser off"},
     {"history_weight_too_large", R"({"renderer": {"debug": {"history_weight": 1}}})", true, "scenarios[0].renderer.debug.history_weight", "in [0, 0.99], got 1"},
     {"light_size_scale_negative", R"({"renderer": {"debug": {"light_size_scale": -1}}})", true, "scenarios[0].renderer.debug.light_size_scale", "in [0, 10], got -1"},
     {"curve_unknown_metric", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays", "y": "rmse"}]})", true,
@@ -185,6 +213,43 @@ const Case kCases[] = {
     {"unknown_metric", R"({"gates": [{"metric": "ssim", "threshold": 1}]})", true, "scenarios[0].gates[0].metric", "unknown metric \"ssim\""},
     {"pass_metric_without_pass", R"({"gates": [{"metric": "pass_ms", "comparison": "baseline", "threshold": 0.1}]})", true,
      "scenarios[0].gates[0].pass", "needs the pass it times"},
+    {"gate_on_final", R"({"gates": [{"metric": "rmse", "buffer": "final", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
+     "no pass writes the final buffer yet"},
+    {"gate_unknown_buffer", R"({"gates": [{"metric": "rmse", "buffer": "colour", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
+     "expected one of \"visibility\", \"denoised\", \"accumulated\", got \"colour\""},
+    {"gate_denoised_without_denoiser", R"({"gates": [{"metric": "rmse", "buffer": "denoised", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].buffer", "only the denoiser writes the denoised buffer, and renderer.denoiser.enabled is false by default"},
+    {"gate_accumulated_moving", R"({"gates": [{"metric": "rmse", "buffer": "accumulated", "threshold": 1}],
+       "lights": [{"type": "point", "position": [0, 5, 0], "keyframes": [{"t": 0}, {"t": 1, "position": [1, 5, 0]}]}]})", true,
+     "scenarios[0].gates[0].buffer", "the accumulated buffer is the mean of a still view's frames, and here lights[0] has keyframes"},
+    {"gate_temporal_on_denoised", R"({"renderer": {"denoiser": {"enabled": true}}, "gates": [{"metric": "temporal_std_mean", "buffer": "denoised", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].buffer", "temporal metrics are measured on the visibility buffer only"},
+    {"gate_lag_in_a_region", R"({"gates": [{"metric": "lag_frames", "region": "penumbra", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].region", "measured over the whole image: region must be \"all\""},
+    {"gate_lag_when_nothing_moves", R"({"gates": [{"metric": "lag_frames", "threshold": 1}]})", true, "scenarios[0].gates[0].metric",
+     "nothing in this scenario moves"},
+    {"gate_reprojected_still_camera", R"({"gates": [{"metric": "temporal_reprojected_change", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].metric", "follows the motion vectors of a moving camera"},
+    {"gate_lag_without_every_reference", R"({"gates": [{"metric": "lag_frames", "threshold": 1}], "reference": {"frames": [0, 2]},
+       "camera": {"eye": null, "target": null, "fov_y_deg": null, "path": [{"t": 0, "eye": [0, 5, 10], "target": [0, 0, 0]}, {"t": 1, "eye": [1, 5, 10], "target": [0, 0, 0]}]}})",
+     true, "scenarios[0].gates[0].metric", "needs a reference at every timed frame, and reference.frames lists 2 of 4"},
+    {"gate_temporal_one_frame", R"({"frames": 1, "gates": [{"metric": "temporal_std_mean", "threshold": 1}]})", true, "scenarios[0].gates[0].metric",
+     "temporal metrics need at least 2 timed frames"},
+    {"gate_cost_in_a_region", R"({"gates": [{"metric": "frame_ms", "region": "lit", "threshold": 1}]})", true, "scenarios[0].gates[0].region",
+     "metric frame_ms is not per region"},
+    {"gate_cost_on_a_buffer", R"({"gates": [{"metric": "pass_ms", "pass": "shadows", "buffer": "accumulated", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].buffer", "metric pass_ms is not per buffer"},
+    {"gate_cost_per_light", R"({"gates": [{"metric": "rays_cast", "light": 0, "threshold": 1}]})", true, "scenarios[0].gates[0].light",
+     "metric rays_cast is not per light"},
+    {"control_turns_off_what_a_gate_reads", R"({"renderer": {"denoiser": {"enabled": true}}, "gates": [{"name": "d", "metric": "rmse", "buffer": "denoised", "threshold": 1}],
+       "known_bad": [{"name": "off", "description": "d", "set": {"renderer": {"denoiser": {"enabled": false}}}}]})", true,
+     "scenarios[0].known_bad[0].set", "gate \"d\" cannot be measured with this patch: only the denoiser writes the denoised buffer"},
+    {"curve_on_final", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/final/penumbra/light0"}]})",
+     true, "scenarios[0].curves[0].y", "\"rmse/final/penumbra/light0\": no pass writes the final buffer yet"},
+    {"curve_on_denoised_without_denoiser", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/denoised/all/light0"}]})",
+     true, "scenarios[0].curves[0].y", "only the denoiser writes the denoised buffer"},
+    {"curve_unknown_buffer", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/vis/all/light0"}]})",
+     true, "scenarios[0].curves[0].y", "expected a buffer after the metric (visibility, denoised or accumulated), got \"vis\""},
     {"gate_missing_threshold", R"({"gates": [{"metric": "rmse"}]})", true, "scenarios[0].gates[0].threshold", "missing required number"},
     {"gate_bad_comparison", R"({"gates": [{"metric": "rmse", "comparison": "==", "threshold": 1}]})", true, "scenarios[0].gates[0].comparison",
      "got \"==\""},
@@ -227,6 +292,47 @@ TEST(SuiteParser, BaseScenarioIsValid) {
   EXPECT_FLOAT_EQ(glm::length(sc.lights[0].base.direction), 1.0f);
   EXPECT_EQ(sc.geometry[0].params.at("height"), 1.0);  // generator default filled in
   EXPECT_EQ(sc.gates[0].comparison, Comparison::LessEqual);
+}
+
+// The refusals of settings nothing reads, word for word: they say what is unused and why.
+TEST(SuiteParser, UnusedSettingsAreRefusedWithTheirReason) {
+  Diagnostics d = parsePatched(R"({"renderer": {"denoiser": {"radius": 8}, "shadow_maps": {"cascades": 1}},
+                                   "gates": [{"name": "d", "metric": "rmse", "buffer": "denoised", "threshold": 1}]})");
+  std::vector<std::string> got;
+  for (const Diagnostic& i : d.items()) got.push_back(i.str());
+  EXPECT_EQ(got, (std::vector<std::string>{
+                     "case.json: scenarios[0].renderer.shadow_maps.ray_traced_distance: with shadow-map cascades, give the distance up "
+                     "to which shadows are ray traced",
+                     "case.json: scenarios[0].renderer.shadow_maps.cascades: shadow maps are not implemented yet (a later issue adds "
+                     "them): every shadow is ray traced, so cascades must be 0",
+                     "case.json: scenarios[0].renderer.denoiser.radius: has no effect with the denoiser off (renderer.denoiser.enabled is "
+                     "false by default)",
+                     "case.json: scenarios[0].gates[0].buffer: only the denoiser writes the denoised buffer, and renderer.denoiser.enabled "
+                     "is false by default",
+                 }));
+}
+
+// Defaults are written for the scenarios they serve, and a control that turns a feature off keeps the
+// scenario's settings of it: neither is a value asked for where it has no effect.
+TEST(SuiteParser, InheritedSettingsOfAFeatureThatIsOffAreAccepted) {
+  Json doc = Json::parse(R"({"defaults": {"renderer": {"denoiser": {"radius": 8}, "adaptive": {"hit_t_threshold": 0.25}}}, "scenarios": []})");
+  Json on = baseScenario();
+  on["renderer"] = Json::parse(R"({"denoiser": {"enabled": true}, "adaptive": {"enabled": true}})");
+  on["known_bad"] = Json::parse(R"([{"name": "off", "description": "d", "set": {"renderer": {"denoiser": {"enabled": false}, "adaptive": {"enabled": false}}}}])");
+  Json off = baseScenario();
+  off["name"] = "off";
+  doc["scenarios"] = Json::array({on, off});
+  Suite s;
+  Diagnostics d = parseText(doc.dump(), &s);
+  EXPECT_TRUE(d.empty()) << d.str();
+}
+
+// Defaults and unchanged values are accepted, so every resolved scenario `validate` prints parses again.
+TEST(SuiteParser, DefaultValuesOfUnusedSettingsAreAccepted) {
+  Diagnostics d = parsePatched(R"({"renderer": {"rays_per_pixel": 1, "adaptive": {"enabled": true},
+                                   "denoiser": {"radius": 4, "edge_stopping": true, "depth_sigma": 0.02, "normal_sigma": 0.1},
+                                   "shadow_maps": {"cascades": 0, "ray_traced_distance": 0, "resolution": 1024}}})");
+  EXPECT_TRUE(d.empty()) << d.str();
 }
 
 TEST(SuiteParser, CollectsEveryErrorNotJustTheFirst) {

@@ -19,6 +19,7 @@ struct MetricInfo {
   bool needsPass;
   bool higherIsBetter;
   std::string_view summary;
+  bool perRegion = true;  // false: measured over the whole image only (region "all")
 };
 
 const std::vector<MetricInfo>& metricCatalogue();

@@ -200,6 +200,8 @@ struct Scenario {
 
   double timeOfFrame(uint32_t k) const { return static_cast<double>(k) / frameRate; }
   glm::vec2 jitterOfFrame(uint32_t k) const;
+  // Nothing moves: the camera, every light and every geometry item are the same at every frame.
+  bool still() const;
   bool operator==(const Scenario&) const = default;
 };
 

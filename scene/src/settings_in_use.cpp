@@ -1,0 +1,161 @@
+// A setting is honoured or refused, never parsed and ignored. These rules refuse the renderer
+// settings that nothing would read, and the gates and curves no run of the scenario could measure
+// (they would be inconclusive every time). Each is decided on the scenario as merged, and reported
+// where the value is written, with where the switch that makes it unused was set. Values equal to
+// the default are accepted: `validate` writes every setting back, and a resolved scenario must parse
+// again.
+#include "suite_parse_internal.h"
+
+namespace sb::detail {
+
+namespace {
+
+// "renderer.adaptive.enabled is false by default", or "... is false at PATH".
+std::string switchState(const Node& block, std::string_view key, std::string_view name, bool value) {
+  Node f = block.child(key);
+  return std::string(name) + " is " + (value ? "true" : "false") + (f.missing() ? " by default" : " at " + f.path());
+}
+
+// A setting that only matters while another is on is refused where the layer being parsed writes it
+// (the scenario's own, or a control's patch): one from defaults, or one a control inherits while its
+// patch turns the feature off, was asked for where it does take effect.
+struct Refuse {
+  Reader& r;
+  std::string top;  // the path of the layer being parsed
+  void operator()(const Node& field, const std::string& why) const {
+    if (!field.missing() && field.path().rfind(top + ".", 0) == 0) r.error(field, why);
+  }
+};
+
+void refuseShadowMaps(Reader& r, const Node& m, const ShadowMapSettings& s) {
+  const ShadowMapSettings def;
+  if (s.cascades != 0) {
+    r.error(m.child("cascades"), "shadow maps are not implemented yet (a later issue adds them): every shadow is ray traced, so "
+                                 "cascades must be 0");
+    return;
+  }
+  // With no cascade there is nothing for these to set; they stay in the format for that issue.
+  const std::string why = "has no effect: shadow maps are not implemented yet, and with cascades 0 every shadow is ray traced";
+  if (s.rayTracedDistance != def.rayTracedDistance) r.error(m.child("ray_traced_distance"), why);
+  if (s.resolution != def.resolution) r.error(m.child("resolution"), why);
+}
+
+void refuseAdaptive(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
+  const AdaptiveSettings def;
+  Node a = n.child("adaptive"), debug = n.child("debug");
+  auto refusePhase2 = [&](const std::string& why) {
+    if (rs.adaptive.includeCenter != def.includeCenter) refuse(a.child("include_center"), why);
+    if (rs.adaptive.visibilityThreshold != def.visibilityThreshold) refuse(a.child("visibility_threshold"), why);
+    if (rs.adaptive.hitTThreshold != def.hitTThreshold) refuse(a.child("hit_t_threshold"), why);
+  };
+  if (!rs.adaptive.enabled) {
+    std::string why = "has no effect with adaptive sampling off (" + switchState(a, "enabled", "renderer.adaptive.enabled", false) + ")";
+    refusePhase2(why);
+    if (rs.debug.adaptivePhase2Never) refuse(debug.child("adaptive_phase2_never"), why);
+    return;
+  }
+  if (rs.raysPerPixel != 1) {
+    refuse(n.child("rays_per_pixel"), "has no effect with adaptive sampling, which casts one ray a pixel and up to two more where "
+                                      "the neighbours disagree (" + switchState(a, "enabled", "renderer.adaptive.enabled", true) + ")");
+  }
+  // The centre pixel and both thresholds only decide phase 2's extra rays.
+  if (rs.debug.adaptivePhase2Never) {
+    refusePhase2("has no effect: adaptive sampling's phase 2, which reads it, never runs (" +
+                 switchState(debug, "adaptive_phase2_never", "renderer.debug.adaptive_phase2_never", true) + ")");
+  }
+}
+
+void refuseDenoiser(const Refuse& refuse, const Node& n, const DenoiserSettings& s) {
+  const DenoiserSettings def;
+  Node d = n.child("denoiser");
+  auto refuseSigmas = [&](const std::string& why) {
+    if (s.depthSigma != def.depthSigma) refuse(d.child("depth_sigma"), why);
+    if (s.normalSigma != def.normalSigma) refuse(d.child("normal_sigma"), why);
+  };
+  if (!s.enabled) {
+    std::string why = "has no effect with the denoiser off (" + switchState(d, "enabled", "renderer.denoiser.enabled", false) + ")";
+    if (s.radius != def.radius) refuse(d.child("radius"), why);
+    if (s.edgeStopping != def.edgeStopping) refuse(d.child("edge_stopping"), why);
+    refuseSigmas(why);
+  } else if (!s.edgeStopping) {
+    refuseSigmas("has no effect without edge stopping, whose weights it sets (" +
+                 switchState(d, "edge_stopping", "renderer.denoiser.edge_stopping", false) + ")");
+  }
+}
+
+std::string whatMoves(const Scenario& sc) {
+  if (sc.camera.moving()) return "the camera follows a path";
+  for (size_t i = 0; i < sc.lights.size(); ++i)
+    if (!sc.lights[i].keys.empty()) return "lights[" + std::to_string(i) + "] has keyframes";
+  for (size_t i = 0; i < sc.geometry.size(); ++i) {
+    const AnimationSpec& a = sc.geometry[i].animation;
+    if (!a.rigid.empty() || a.vertexWave || a.gltf) return "geometry[" + std::to_string(i) + "] is animated";
+  }
+  return "nothing moves";
+}
+
+size_t referencedFrames(const Scenario& sc) { return sc.reference.frames.empty() ? sc.frames : sc.reference.frames.size(); }
+
+// Lag needs something that moves, reprojection a moving camera, both a reference at every timed frame;
+// a moving view's own flicker needs two references to compare.
+std::optional<Unmeasured> motionNeeded(const Scenario& sc, const std::string& name) {
+  const bool lag = name == "lag_frames";
+  const bool reprojected = name.rfind("temporal_reprojected_", 0) == 0 || name == "disoccluded_share";
+  if (name == "temporal_std_excess" && !sc.still() && referencedFrames(sc) < 2)
+    return Unmeasured{"metric", "the reference's own flicker needs two referenced frames when the view changes (" + whatMoves(sc) +
+                                    "), and reference.frames lists one"};
+  if (!lag && !reprojected) return std::nullopt;
+  if (lag && sc.still()) return Unmeasured{"metric", "nothing in this scenario moves, so lag_frames has no change to follow"};
+  if (reprojected && !sc.camera.moving())
+    return Unmeasured{"metric", name + " follows the motion vectors of a moving camera, and this scenario's camera is still"};
+  if (referencedFrames(sc) < sc.frames)
+    return Unmeasured{"metric", name + " needs a reference at every timed frame, and reference.frames lists " +
+                                    std::to_string(referencedFrames(sc)) + " of " + std::to_string(sc.frames)};
+  return std::nullopt;
+}
+
+}  // namespace
+
+void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettings& rs, const std::string& top) {
+  // Not implemented, wherever it is written: no scenario could use it.
+  refuseShadowMaps(r, n.child("shadow_maps"), rs.shadowMaps);
+  const Refuse refuse{r, top};
+  refuseAdaptive(refuse, n, rs);
+  refuseDenoiser(refuse, n, rs.denoiser);
+}
+
+std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, BufferName b) {
+  switch (b) {
+    case BufferName::Visibility: return std::nullopt;
+    case BufferName::Final: return "no pass writes the final buffer yet (the image after TAA, which shadowbench does not have)";
+    case BufferName::Denoised:
+      if (sc.renderer.denoiser.enabled) return std::nullopt;
+      return "only the denoiser writes the denoised buffer, and " +
+             switchState(s.child("renderer").child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
+    case BufferName::Accumulated:
+      if (sc.still()) return std::nullopt;
+      return "the accumulated buffer is the mean of a still view's frames, and here " + whatMoves(sc);
+  }
+  return std::nullopt;
+}
+
+std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light) {
+  const std::string name(m.name);
+  if (m.kind == MetricKind::Cost || m.kind == MetricKind::Other) {
+    if (b != BufferName::Visibility) return Unmeasured{"buffer", "metric " + name + " is not per buffer"};
+    if (region != Region::All) return Unmeasured{"region", "metric " + name + " is not per region"};
+    if (light != -1) return Unmeasured{"light", "metric " + name + " is not per light"};
+    return motionNeeded(sc, name);
+  }
+  if (m.kind == MetricKind::Temporal) {
+    if (b != BufferName::Visibility) return Unmeasured{"buffer", "temporal metrics are measured on the visibility buffer only"};
+    if (!m.perRegion && region != Region::All)
+      return Unmeasured{"region", "metric " + name + " is measured over the whole image: region must be \"all\""};
+    if (sc.frames < 2) return Unmeasured{"metric", "temporal metrics need at least 2 timed frames, and frames is 1"};
+    return motionNeeded(sc, name);
+  }
+  if (auto why = unwrittenBuffer(s, sc, b)) return Unmeasured{"buffer", *why};
+  return std::nullopt;
+}
+
+}  // namespace sb::detail
