@@ -5,6 +5,7 @@ add_executable(scene_tests
   test_suite_parser.cpp
   test_metric_catalogue.cpp
   test_schema_keys.cpp
+  test_renderer_keys.cpp
   test_sampling.cpp
 )
 target_link_libraries(scene_tests PRIVATE shadowbench::scene GTest::gtest_main GTest::gmock)
