@@ -157,9 +157,7 @@ void parseJitter(ParseContext& c, const Node& s, Scenario& sc) {
 RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string& top) {
   RendererSettings rs;
   Reader& r = c.r;
-  if (n.missing() ||
-      !r.object(n, suiteKeys("renderer")))
-    return rs;
+  if (n.missing() || !r.object(n, suiteKeys("renderer"))) return rs;
   rs.depthMode = r.enumeration(n, "depth_mode", rs.depthMode, kDepthModes);
   rs.tileSize = r.integer(n, "tile_size", rs.tileSize, 1, 256);
   rs.raysPerPixel = r.integer(n, "rays_per_pixel", rs.raysPerPixel, 1, 64);
