@@ -19,6 +19,8 @@ add_library(shadowbench_scene
   src/json_reader.cpp
   src/parse_lights.cpp
   src/parse_geometry.cpp
+  src/suite_keys.cpp
+  src/settings_in_use.cpp
   src/suite_parser.cpp
   src/scenario_json.cpp
   src/build_scene.cpp

@@ -2,6 +2,7 @@
 // files; toJson (the way back) is in scenario_json.cpp.
 #include "shadowbench/scene/suite_parser.h"
 
+#include "shadowbench/scene/suite_keys.h"
 #include "shadowbench/vocabulary/metric_catalogue.h"
 #include "suite_parse_internal.h"
 
@@ -32,6 +33,14 @@ constexpr EnumName<Comparison> kComparisons[] = {{"<", Comparison::Less},       
 // Buffers and regions are spelt by the vocabulary (shadowbench/vocabulary/names.h).
 const std::vector<EnumName<Region>>& kRegions = regionNames();
 const std::vector<EnumName<BufferName>>& kBuffers = bufferNames();
+// The names a gate is offered: "final" stays in the format for TAA's output, but no pass writes it yet,
+// so it is read only to be refused with that reason (unwrittenBuffer).
+const std::vector<EnumName<BufferName>> kGateBuffers = [] {
+  std::vector<EnumName<BufferName>> offered;
+  for (const auto& b : bufferNames())
+    if (b.value != BufferName::Final) offered.push_back(b);
+  return offered;
+}();
 constexpr EnumName<CurveSweep> kCurveSweeps[] = {{"rays_per_pixel", CurveSweep::RaysPerPixel}};
 
 // Names become file names and URL parts: letters, digits, '_', '.', '-', not starting with a symbol.
@@ -46,6 +55,19 @@ std::string_view nameOf(const Names& names, E v) {
   for (const auto& e : names)
     if (e.value == v) return e.name;
   return "?";
+}
+
+template <class Names>
+auto valueOf(const Names& names, std::string_view name) -> std::optional<decltype(std::begin(names)->value)> {
+  for (const auto& e : names)
+    if (e.name == name) return e.value;
+  return std::nullopt;
+}
+
+BufferName parseBuffer(Reader& r, const Node& parent) {
+  Node b = parent.child("buffer");
+  if (!b.missing() && b.value() == "final") return BufferName::Final;
+  return r.enumeration(parent, "buffer", BufferName::Visibility, kGateBuffers);
 }
 
 void parseResolution(Reader& r, const Node& s, Scenario& sc) {
@@ -97,7 +119,7 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
     c.r.error(childPath(n.path(), "camera"), "missing required camera");
     return cam;
   }
-  if (!c.r.object(n, {"eye", "target", "up", "fov_y_deg", "near", "far", "path"})) return cam;
+  if (!c.r.object(n, suiteKeys("camera"))) return cam;
   cam.nearZ = static_cast<float>(c.r.number(n, "near", cam.nearZ, 1e-5, 1e5));
   cam.farZ = static_cast<float>(c.r.number(n, "far", cam.farZ, 1e-3, 1e8));
   if (cam.farZ <= cam.nearZ) c.r.error(n.child("far"), "far must be greater than near");
@@ -114,7 +136,7 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
   CameraPose prev{};
   for (size_t i = 0; i < path.value().size(); ++i) {
     Node k = path.element(i);
-    if (!c.r.object(k, {"t", "eye", "target", "up", "fov_y_deg"})) continue;
+    if (!c.r.object(k, suiteKeys("camera.path"))) continue;
     CameraKey key{c.r.number(k, "t", 0.0, 0.0, 1e6, true), parsePose(c, k, prev)};
     if (!cam.keys.empty() && key.t <= cam.keys.back().t) c.r.error(k.child("t"), "path times must increase");
     prev = key.pose;
@@ -126,37 +148,34 @@ CameraTrack parseCamera(ParseContext& c, const Node& n) {
 
 void parseJitter(ParseContext& c, const Node& s, Scenario& sc) {
   Node n = s.child("jitter");
-  if (n.missing() || !c.r.object(n, {"sequence", "length"})) return;
+  if (n.missing() || !c.r.object(n, suiteKeys("jitter"))) return;
   sc.jitter = c.r.enumeration(n, "sequence", JitterSequence::None, kJitterSequences);
   sc.jitterLength = c.r.integer(n, "length", sc.jitterLength, 1, 1024);
 }
 
-RendererSettings parseRenderer(ParseContext& c, const Node& n) {
+RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string& top) {
   RendererSettings rs;
   Reader& r = c.r;
-  if (n.missing() ||
-      !r.object(n, {"depth_mode", "tile_size", "rays_per_pixel", "seed_frame_index", "normal_offset", "adaptive", "denoiser",
-                    "shadow_maps", "debug"}))
-    return rs;
+  if (n.missing() || !r.object(n, suiteKeys("renderer"))) return rs;
   rs.depthMode = r.enumeration(n, "depth_mode", rs.depthMode, kDepthModes);
   rs.tileSize = r.integer(n, "tile_size", rs.tileSize, 1, 256);
   rs.raysPerPixel = r.integer(n, "rays_per_pixel", rs.raysPerPixel, 1, 64);
   rs.seedFrameIndex = r.boolean(n, "seed_frame_index", rs.seedFrameIndex);
   rs.normalOffset = static_cast<float>(r.number(n, "normal_offset", rs.normalOffset, 0.0, 10.0));
-  if (Node a = n.child("adaptive"); !a.missing() && r.object(a, {"enabled", "include_center", "visibility_threshold", "hit_t_threshold"})) {
+  if (Node a = n.child("adaptive"); !a.missing() && r.object(a, suiteKeys("renderer.adaptive"))) {
     rs.adaptive.enabled = r.boolean(a, "enabled", rs.adaptive.enabled);
     rs.adaptive.includeCenter = r.boolean(a, "include_center", rs.adaptive.includeCenter);
     rs.adaptive.visibilityThreshold = static_cast<float>(r.number(a, "visibility_threshold", rs.adaptive.visibilityThreshold, 0.0, 1.0));
     rs.adaptive.hitTThreshold = static_cast<float>(r.number(a, "hit_t_threshold", rs.adaptive.hitTThreshold, 0.0, 1e3));
   }
-  if (Node d = n.child("denoiser"); !d.missing() && r.object(d, {"enabled", "radius", "edge_stopping", "depth_sigma", "normal_sigma"})) {
+  if (Node d = n.child("denoiser"); !d.missing() && r.object(d, suiteKeys("renderer.denoiser"))) {
     rs.denoiser.enabled = r.boolean(d, "enabled", rs.denoiser.enabled);
     rs.denoiser.radius = r.integer(d, "radius", rs.denoiser.radius, 1, 32);
     rs.denoiser.edgeStopping = r.boolean(d, "edge_stopping", rs.denoiser.edgeStopping);
     rs.denoiser.depthSigma = static_cast<float>(r.number(d, "depth_sigma", rs.denoiser.depthSigma, 1e-6, 1e3));
     rs.denoiser.normalSigma = static_cast<float>(r.number(d, "normal_sigma", rs.denoiser.normalSigma, 1e-6, 1e3));
   }
-  if (Node m = n.child("shadow_maps"); !m.missing() && r.object(m, {"cascades", "ray_traced_distance", "resolution"})) {
+  if (Node m = n.child("shadow_maps"); !m.missing() && r.object(m, suiteKeys("renderer.shadow_maps"))) {
     rs.shadowMaps.cascades = r.integer(m, "cascades", rs.shadowMaps.cascades, 0, 4);
     rs.shadowMaps.rayTracedDistance = static_cast<float>(r.number(m, "ray_traced_distance", rs.shadowMaps.rayTracedDistance, 0.0, 1e6));
     rs.shadowMaps.resolution = r.integer(m, "resolution", rs.shadowMaps.resolution, 128, 8192);
@@ -164,8 +183,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
       r.error(childPath(m.path(), "ray_traced_distance"), "with shadow-map cascades, give the distance up to which shadows are ray traced");
     }
   }
-  if (Node d = n.child("debug"); !d.missing() && r.object(d, {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale",
-                                                                   "history_weight", "delay_ms"})) {
+  if (Node d = n.child("debug"); !d.missing() && r.object(d, suiteKeys("renderer.debug"))) {
     rs.debug.alphaTest = r.boolean(d, "alpha_test", rs.debug.alphaTest);
     rs.debug.translucentLayerWeight = static_cast<float>(r.number(d, "translucent_layer_weight", rs.debug.translucentLayerWeight, 0.0, 1.0));
     rs.debug.adaptivePhase2Never = r.boolean(d, "adaptive_phase2_never", rs.debug.adaptivePhase2Never);
@@ -176,7 +194,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
         r.error(delay, "expected an object of pass name to milliseconds, got " + describe(delay.value()));
       } else {
         for (const auto& [pass, v] : delay.value().items()) {
-          const auto& names = passNames();
+          const KeyList& names = suiteKeys("renderer.debug.delay_ms");
           if (std::find(names.begin(), names.end(), pass) == names.end()) {
             r.error(childPath(delay.path(), pass), "unknown pass \"" + pass + "\"");
             continue;
@@ -186,12 +204,13 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n) {
       }
     }
   }
+  refuseUnusedRendererSettings(r, n, rs, top);
   return rs;
 }
 
 ReferenceSettings parseReference(ParseContext& c, const Node& n, uint32_t frames) {
   ReferenceSettings ref;
-  if (n.missing() || !c.r.object(n, {"samples_per_pixel", "mode", "frames", "hit_t_samples"})) return ref;
+  if (n.missing() || !c.r.object(n, suiteKeys("reference"))) return ref;
   ref.samplesPerPixel = c.r.integer(n, "samples_per_pixel", ref.samplesPerPixel, 1, 65536);
   ref.mode = c.r.enumeration(n, "mode", ref.mode, kReferenceModes);
   ref.hitTSamples = c.r.integer(n, "hit_t_samples", std::min(ref.hitTSamples, ref.samplesPerPixel), 0, ref.samplesPerPixel);
@@ -210,7 +229,7 @@ ReferenceSettings parseReference(ParseContext& c, const Node& n, uint32_t frames
 
 SeedSettings parseSeeds(ParseContext& c, const Node& n) {
   SeedSettings s;
-  if (n.missing() || !c.r.object(n, {"base", "offsets"})) return s;
+  if (n.missing() || !c.r.object(n, suiteKeys("seeds"))) return s;
   s.base = c.r.integer(n, "base", s.base, 0, UINT32_MAX);
   if (Node o = n.child("offsets"); !o.missing()) {
     std::vector<double> v = c.r.numbers(o, 1, 64, 0, 1e6);
@@ -221,13 +240,15 @@ SeedSettings parseSeeds(ParseContext& c, const Node& n) {
   return s;
 }
 
-std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario& sc) {
+// `measured`: refuse a gate no run of the scenario measures. A control's patched scenario is parsed
+// without it: its gates are the scenario's, checked there, and the patch in checkControlGates.
+std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
   std::vector<GateSpec> out;
   if (n.missing() || !c.r.array(n, 0, 256)) return out;
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node g = n.element(i);
-    if (!c.r.object(g, {"name", "metric", "pass", "buffer", "region", "light", "comparison", "threshold"})) {
+    if (!c.r.object(g, suiteKeys("gate"))) {
       if (!g.isObject()) c.r.error(g, "expected a gate object, got " + describe(g.value()));
       continue;
     }
@@ -248,12 +269,15 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& n, const Scenario&
       const auto& passes = passNames();
       if (std::find(passes.begin(), passes.end(), gate.pass) == passes.end()) c.r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
     }
-    gate.buffer = c.r.enumeration(g, "buffer", gate.buffer, kBuffers);
+    gate.buffer = parseBuffer(c.r, g);
     gate.region = c.r.enumeration(g, "region", gate.region, kRegions);
     gate.light = static_cast<int>(c.r.signedInteger(g, "light", -1, -1, static_cast<int64_t>(sc.lights.size()) - 1));
     gate.comparison = c.r.enumeration(g, "comparison", gate.comparison, kComparisons);
     double lo = gate.comparison == Comparison::Baseline ? 0.0 : -1e300;
     gate.threshold = c.r.number(g, "threshold", 0.0, lo, 1e300, true);
+    if (auto u = info && measured ? unmeasured(s, sc, *info, gate.buffer, gate.region, gate.light) : std::nullopt) {
+      c.r.error(g.has(u->field) ? g.child(u->field) : g.child("metric"), u->why);
+    }
     std::string def = gate.metric + (gate.pass.empty() ? "" : "/" + gate.pass) + "/" +
                       std::string(nameOf(kBuffers, gate.buffer)) + "/" + std::string(nameOf(kRegions, gate.region));
     gate.name = c.r.string(g, "name", def);
@@ -269,13 +293,33 @@ bool knownMetricKey(const std::string& key) {
   return findMetric(head) != nullptr;
 }
 
-std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
+// An image or temporal key names its buffer second (metric/buffer/region/light<i>): one no run of the
+// scenario writes is refused, as a gate on it is.
+void checkCurveKey(ParseContext& c, const Node& s, const Node& axis, const std::string& key, const Scenario& sc) {
+  std::vector<std::string> parts;
+  for (size_t at = 0; at != std::string::npos;) {
+    size_t slash = key.find('/', at);
+    parts.push_back(key.substr(at, slash == std::string::npos ? slash : slash - at));
+    at = slash == std::string::npos ? slash : slash + 1;
+  }
+  const MetricInfo* info = findMetric(parts[0]);
+  if (parts.size() < 2 || (info->kind != MetricKind::Image && info->kind != MetricKind::Temporal)) return;
+  std::optional<BufferName> buffer = valueOf(kBuffers, parts[1]);
+  if (!buffer) {
+    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised or accumulated), got \"" + parts[1] + "\"");
+    return;
+  }
+  Region region = parts.size() > 2 ? valueOf(kRegions, parts[2]).value_or(Region::All) : Region::All;
+  if (auto u = unmeasured(s, sc, *info, *buffer, region, -1)) c.r.error(axis, "\"" + key + "\": " + u->why);
+}
+
+std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
   std::vector<CurveSpec> out;
   if (n.missing() || !c.r.array(n, 0, 16)) return out;
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node k = n.element(i);
-    if (!c.r.object(k, {"name", "vary", "values", "x", "y"})) {
+    if (!c.r.object(k, suiteKeys("curve"))) {
       if (!k.isObject()) c.r.error(k, "expected a curve object, got " + describe(k.value()));
       continue;
     }
@@ -297,6 +341,7 @@ std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
     for (const char* axis : {"x", "y"}) {
       std::string key = c.r.string(k, axis, "", true);
       if (!key.empty() && !knownMetricKey(key)) c.r.error(k.child(axis), "\"" + key + "\" does not start with a metric name (docs/metrics.md lists them)");
+      else if (!key.empty() && measured) checkCurveKey(c, s, k.child(axis), key, sc);
       (std::string_view(axis) == "x" ? curve.x : curve.y) = key;
     }
     out.push_back(std::move(curve));
@@ -306,13 +351,28 @@ std::vector<CurveSpec> parseCurves(ParseContext& c, const Node& n) {
 
 Scenario parseScenario(ParseContext& c, const Node& s, bool withControls);
 
+// A control is judged on its expect_fail gates (or on all): one its patch keeps from being measured
+// would leave the control inconclusive on every run, so the patch is refused, naming the gate.
+void checkControlGates(ParseContext& c, const Node& set, const Node& patched, const Node& scenario, const Scenario& sc,
+                       const ControlSpec& ctl) {
+  for (const GateSpec& g : sc.gates) {
+    const auto& names = ctl.expectFail;
+    const bool judged = names.empty() || std::find(names.begin(), names.end(), g.name) != names.end();
+    const MetricInfo* info = findMetric(g.metric);
+    // A gate the scenario itself cannot measure is reported there.
+    if (!judged || !info || unmeasured(scenario, sc, *info, g.buffer, g.region, g.light)) continue;
+    if (auto u = unmeasured(patched, *ctl.scenario, *info, g.buffer, g.region, g.light))
+      c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + u->why);
+  }
+}
+
 std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Node& scenario, const Scenario& sc) {
   std::vector<ControlSpec> out;
   if (n.missing() || !c.r.array(n, 0, 64)) return out;
   std::set<std::string> names;
   for (size_t i = 0; i < n.value().size(); ++i) {
     Node k = n.element(i);
-    if (!c.r.object(k, {"name", "description", "set", "expect_fail"})) {
+    if (!c.r.object(k, suiteKeys("control"))) {
       if (!k.isObject()) c.r.error(k, "expected a control object, got " + describe(k.value()));
       continue;
     }
@@ -322,20 +382,21 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
     ctl.description = c.r.string(k, "description", "", true);
     if (!ctl.name.empty() && !validName(ctl.name)) c.r.error(k.child("name"), "names may hold letters, digits, '_', '.' and '-'");
     if (!ctl.name.empty() && !names.insert(ctl.name).second) c.r.error(k.child("name"), "control \"" + ctl.name + "\" is defined twice");
-    Node set = k.child("set");
+    Node set = k.child("set"), patched;
     if (set.missing()) {
       c.r.error(childPath(k.path(), "set"), "missing required \"set\": the settings that bring the defect back");
     } else if (!set.value().is_object() || set.value().empty()) {
       c.r.error(set, "expected a non-empty object of scenario settings, got " + describe(set.value()));
     } else {
-      for (std::string_view forbidden : {"name", "description", "gates", "curves", "known_bad"}) {
+      for (std::string_view forbidden : controlFixedKeys()) {
         if (set.has(forbidden)) c.r.error(set.child(forbidden), "a control changes how the scenario renders, not its " + std::string(forbidden));
       }
       ctl.set = set.value();
       // The patched scenario is parsed in full, so a bad patch is reported where it is written.
       std::vector<Layer> layers{{&set.value(), set.path()}};
       layers.insert(layers.end(), scenario.layers().begin(), scenario.layers().end());
-      ctl.scenario = std::make_shared<Scenario>(parseScenario(c, Node(std::move(layers)), false));
+      patched = Node(std::move(layers));
+      ctl.scenario = std::make_shared<Scenario>(parseScenario(c, patched, false));
     }
     if (Node e = k.child("expect_fail"); !e.missing() && c.r.array(e, 1, 256)) {
       for (size_t j = 0; j < e.value().size(); ++j) {
@@ -350,6 +411,7 @@ std::vector<ControlSpec> parseControls(ParseContext& c, const Node& n, const Nod
         ctl.expectFail.push_back(gname);
       }
     }
+    if (ctl.scenario) checkControlGates(c, set, patched, scenario, sc, ctl);
     out.push_back(std::move(ctl));
   }
   return out;
@@ -359,8 +421,7 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   Reader& r = c.r;
   Scenario sc;
   sc.where = {r.file(), s.path()};
-  r.object(s, {"name", "description", "tags", "resolution", "frames", "warmup_frames", "frame_rate", "time_limit_s", "camera",
-               "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"});
+  r.object(s, suiteKeys("scenario"));
   sc.name = r.string(s, "name", "", true);
   if (!sc.name.empty() && !validName(sc.name)) {
     r.error(s.child("name"), "names may hold letters, digits, '_', '.' and '-', and start with a letter or digit");
@@ -385,11 +446,11 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   else sc.lights = parseLights(c, l);
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
-  sc.renderer = parseRenderer(c, s.child("renderer"));
+  sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
-  sc.gates = parseGates(c, s.child("gates"), sc);
-  sc.curves = parseCurves(c, s.child("curves"));
+  sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);
+  sc.curves = parseCurves(c, s, s.child("curves"), sc, withControls);
   // A control's own scenario is the patched one; it has no controls of its own.
   if (withControls) sc.knownBad = parseControls(c, s.child("known_bad"), s, sc);
   return sc;
@@ -452,7 +513,7 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     d.error(displayName, "", "expected a suite object at the top level, got " + describe(doc));
     return suite;
   }
-  r.object(top, {"$schema", "schema_version", "name", "description", "defaults", "scenarios"});
+  r.object(top, suiteKeys("suite"));
   r.integer(top, "schema_version", 1, 1, 1);
   suite.name = r.string(top, "name", fs::path(displayName).stem().string());
   suite.description = r.string(top, "description", "");
@@ -462,7 +523,7 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     defaults = {};
   }
   if (!defaults.missing()) {
-    for (std::string_view k : {"name", "description", "known_bad"}) {
+    for (std::string_view k : scenarioOnlyKeys()) {
       if (defaults.has(k)) r.error(defaults.child(k), std::string(k) + " is per scenario and cannot be a default");
     }
   }
@@ -521,6 +582,13 @@ Suite loadSuite(const fs::path& file) {
 
 glm::vec2 Scenario::jitterOfFrame(uint32_t k) const {
   return jitter == JitterSequence::Halton23 ? haltonJitter(k, jitterLength) : glm::vec2(0.0f);
+}
+
+bool Scenario::still() const {
+  return !camera.moving() && std::none_of(lights.begin(), lights.end(), [](const LightTrack& l) { return !l.keys.empty(); }) &&
+         std::all_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) {
+           return g.animation.rigid.empty() && !g.animation.vertexWave && !g.animation.gltf;
+         });
 }
 
 std::string_view toString(DepthMode v) { return nameOf(kDepthModes, v); }
