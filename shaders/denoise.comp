@@ -16,16 +16,8 @@
 // the pass: 0 works out each pixel's radius and filters visibility along x into the scratch plane
 // (with the radius beside it), 1 filters that along y into denoised with the same radius.
 #extension GL_GOOGLE_include_directive : require
+#define SB_WRITES_DENOISED
 #include "bindings.glsl"
-
-layout(std430, set = 0, binding = kBindLights) readonly buffer LightBlock { ShadowLight lights[]; };
-layout(std430, set = 0, binding = kBindNormal) readonly buffer NormalBlock { vec4 normals[]; };
-layout(std430, set = 0, binding = kBindPosition) readonly buffer PositionBlock { vec4 positions[]; };
-layout(std430, set = 0, binding = kBindVisibility) readonly buffer VisibilityBlock { float visibility[]; };
-layout(std430, set = 0, binding = kBindHitT) readonly buffer HitTBlock { float hitT[]; };
-layout(std430, set = 0, binding = kBindRays) readonly buffer RaysBlock { float rays[]; };
-layout(std430, set = 0, binding = kBindDenoiseScratch) buffer ScratchBlock { vec2 scratch[]; };  // (V along x, radius)
-layout(std430, set = 0, binding = kBindDenoised) buffer DenoisedBlock { float denoised[]; };
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 

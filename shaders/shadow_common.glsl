@@ -12,19 +12,10 @@
 #ifndef SB_SHADOW_COMMON_GLSL
 #define SB_SHADOW_COMMON_GLSL
 #extension GL_GOOGLE_include_directive : require
+#define SB_WRITES_SHADOWS
 #include "bindings.glsl"
 
 layout(set = 0, binding = kBindTlas) uniform accelerationStructureEXT tlas;
-layout(std430, set = 0, binding = kBindLights) readonly buffer LightBlock { ShadowLight lights[]; };
-layout(std430, set = 0, binding = kBindDepth) readonly buffer DepthBlock { float depth[]; };
-layout(std430, set = 0, binding = kBindNormal) readonly buffer NormalBlock { vec4 normals[]; };
-layout(std430, set = 0, binding = kBindMotion) readonly buffer MotionBlock { vec4 motion[]; };
-layout(std430, set = 0, binding = kBindPosition) buffer PositionBlock { vec4 positions[]; };
-layout(std430, set = 0, binding = kBindVisibility) buffer VisibilityBlock { float visibility[]; };
-layout(std430, set = 0, binding = kBindHitT) buffer HitTBlock { float hitT[]; };
-layout(std430, set = 0, binding = kBindRays) buffer RaysBlock { float rays[]; };
-layout(std430, set = 0, binding = kBindPhase1) buffer Phase1Block { vec2 phase1[]; };
-layout(std430, set = 0, binding = kBindCounters) buffer CounterBlock { uint counters[]; };
 
 // How a shadow ray is traced: the ray-tracing pipeline (shadow.rgen: traceRayEXT and the anyhit
 // shaders) or a ray query (shadow_query.comp: the same rules inline). Either returns the payload.
