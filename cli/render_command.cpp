@@ -9,6 +9,7 @@
 #include "shadowbench/renderer/renderer.h"
 #include "shadowbench/scene/build_scene.h"
 #include "shadowbench/scene/suite_parser.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <nlohmann/json.hpp>
 
@@ -45,21 +46,107 @@ nlohmann::ordered_json deviceJson(const DeviceInfo& d) {
           {"mesa_version", d.mesaVersion}, {"ray_query", d.rayQuery}, {"uploads", d.uploads}};
 }
 
+// The scenario named on the command line, or null after saying which the suite has.
+const Scenario* findScenario(const Suite& suite, const RenderOptions& o) {
+  auto it = std::find_if(suite.scenarios.begin(), suite.scenarios.end(), [&](const Scenario& s) { return s.name == o.scenario; });
+  if (it != suite.scenarios.end()) return &*it;
+  std::cerr << "error: " << o.suite << ": no scenario named '" << o.scenario << "'; it has:";
+  for (const Scenario& s : suite.scenarios) std::cerr << " " << s.name;
+  std::cerr << "\n";
+  return nullptr;
+}
+
+// What timings.json sums over the frames.
+struct RenderTally {
+  std::map<std::string, std::vector<double>> passSamples;
+  uint64_t rays = 0, refits = 0, rebuilds = 0;
+  std::vector<LightCounters> lights;
+  FrameCounters first, last;  // first: the frame that built every BLAS into fresh memory
+
+  void add(const FrameResult& f) {
+    refits += f.counters.blasRefit;
+    rebuilds += f.counters.blasBuilt;
+    for (const auto& [pass, ms] : f.passMs) passSamples[pass].push_back(ms);
+    rays += f.counters.raysTraced;
+    lights.resize(std::max(lights.size(), f.counters.lights.size()));
+    for (size_t i = 0; i < f.counters.lights.size(); ++i) {
+      lights[i].raysTraced += f.counters.lights[i].raysTraced;
+      lights[i].skippedFacesAway += f.counters.lights[i].skippedFacesAway;
+      lights[i].skippedOutOfRange += f.counters.lights[i].skippedOutOfRange;
+      lights[i].skippedOutsideCone += f.counters.lights[i].skippedOutsideCone;
+      lights[i].samplesBelowHorizon += f.counters.lights[i].samplesBelowHorizon;
+    }
+    last = f.counters;
+  }
+};
+
+nlohmann::ordered_json timingsJson(const Scenario& scenario, uint32_t frames, const RenderTally& t, const DeviceInfo& device) {
+  nlohmann::ordered_json passes = nlohmann::ordered_json::object();
+  for (const auto& [pass, v] : t.passSamples) passes[pass] = {{"median_ms", median(v)}, {"samples_ms", v}};
+  nlohmann::ordered_json perLight = nlohmann::ordered_json::array();
+  for (const LightCounters& c : t.lights) {
+    perLight.push_back({{"rays_traced", c.raysTraced},
+                        {"skipped_faces_away", c.skippedFacesAway},
+                        {"skipped_out_of_range", c.skippedOutOfRange},
+                        {"skipped_outside_cone", c.skippedOutsideCone},
+                        {"samples_below_horizon", c.samplesBelowHorizon}});
+  }
+  double pixels = static_cast<double>(scenario.width) * scenario.height * std::max(frames, 1u);
+  nlohmann::ordered_json counters = {
+      {"frames", frames},
+      {"rays_traced", t.rays},
+      {"rays_per_pixel", t.rays / pixels},
+      {"lights", perLight},
+      {"first_build", {{"blas_ms", t.first.blasBuildMs}, {"tlas_ms", t.first.tlasBuildMs}, {"blas_built", t.first.blasBuilt}}},
+      {"blas_refits", t.refits},
+      {"blas_rebuilds", t.rebuilds},
+      {"blas_bytes", t.last.blasBytes},
+      {"tlas_bytes", t.last.tlasBytes},
+      {"scratch_bytes", t.last.scratchBytes},
+      {"triangles", t.last.triangles}};
+  return {{"scenario", scenario.name}, {"passes", passes}, {"counters", counters}, {"device", deviceJson(device)}};
+}
+
+// One frame's files: the EXR of every buffer and the debug composite.
+void writeFrameFiles(const std::filesystem::path& out, const Scenario& scenario, uint32_t k, const FrameResult& f) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%04u", k);
+  writeExr(out / (std::string(name) + ".exr"), frameChannels(f));
+  std::vector<Light> lights;
+  for (const LightTrack& t : scenario.lights) lights.push_back(t.at(scenario.timeOfFrame(k)));
+  writePngGrey(out / (std::string(name) + ".png"), f.width, f.height, debugComposite(f, lights));
+}
+
+void renderFrames(const RenderOptions& o, const Scenario& scenario, const Scene& scene, uint32_t frames) {
+  Renderer renderer(RendererOptions{o.device, false});
+  std::cout << "device: " << renderer.device().name << " (" << renderer.device().driverName << " "
+            << renderer.device().driverVersion << ")\n";
+  RenderTally tally;
+  tally.lights.resize(scenario.lights.size());
+  // Warm-up: pipelines compile at the first dispatch and AS memory is fresh; neither is measured.
+  // The first frame builds every BLAS into fresh memory: its cost is reported apart, as "first_build".
+  for (uint32_t k = 0; k < scenario.warmupFrames; ++k) {
+    FrameResult w = renderer.renderFrame(scenario, scene, 0);
+    if (k == 0) tally.first = w.counters;
+  }
+  for (uint32_t k = 0; k < frames; ++k) {
+    FrameResult f = renderer.renderFrame(scenario, scene, k);
+    if (k == 0 && scenario.warmupFrames == 0) tally.first = f.counters;
+    tally.add(f);
+    writeFrameFiles(o.out, scenario, k, f);
+  }
+  writeFileAtomically(std::filesystem::path(o.out) / "timings.json", timingsJson(scenario, frames, tally, renderer.device()).dump(2) + "\n");
+  std::cout << "wrote " << frames << " frames to " << o.out << "\n";
+}
+
 int runRender(const RenderOptions& o) {
   const std::optional<Suite> read = readSuite(o.suite);
   if (!read) return kExitBadInput;
-  const Suite& suite = *read;
-  auto it = std::find_if(suite.scenarios.begin(), suite.scenarios.end(), [&](const Scenario& s) { return s.name == o.scenario; });
-  if (it == suite.scenarios.end()) {
-    std::cerr << "error: " << o.suite << ": no scenario named '" << o.scenario << "'; it has:";
-    for (const Scenario& s : suite.scenarios) std::cerr << " " << s.name;
-    std::cerr << "\n";
-    return kExitBadInput;
-  }
-  const Scenario& scenario = *it;
+  const Scenario* scenario = findScenario(*read, o);
+  if (!scenario) return kExitBadInput;
   Scene scene;
   try {
-    scene = buildScene(scenario);
+    scene = buildScene(*scenario);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
@@ -70,76 +157,9 @@ int runRender(const RenderOptions& o) {
     std::cerr << "error: cannot create " << o.out << ": " << ec.message() << "\n";
     return kExitBadInput;
   }
-  uint32_t frames = o.frames.value_or(scenario.frames);
   try {
-    Renderer renderer(RendererOptions{o.device, false});
-    std::cout << "device: " << renderer.device().name << " (" << renderer.device().driverName << " "
-              << renderer.device().driverVersion << ")\n";
-    // Warm-up: pipelines compile at the first dispatch and AS memory is fresh; neither is measured.
-    // The first frame builds every BLAS into fresh memory: its cost is reported apart, as "first_build".
-    FrameCounters first;
-    for (uint32_t k = 0; k < scenario.warmupFrames; ++k) {
-      FrameResult w = renderer.renderFrame(scenario, scene, 0);
-      if (k == 0) first = w.counters;
-    }
-    std::map<std::string, std::vector<double>> samples;
-    nlohmann::ordered_json counters;
-    uint64_t rays = 0;
-    std::vector<LightCounters> lightTotals(scenario.lights.size());
-    FrameCounters last;
-    uint64_t refits = 0, rebuilds = 0;
-    for (uint32_t k = 0; k < frames; ++k) {
-      FrameResult f = renderer.renderFrame(scenario, scene, k);
-      if (k == 0 && scenario.warmupFrames == 0) first = f.counters;
-      refits += f.counters.blasRefit;
-      rebuilds += f.counters.blasBuilt;
-      char name[32];
-      std::snprintf(name, sizeof(name), "frame_%04u", k);
-      writeExr(std::filesystem::path(o.out) / (std::string(name) + ".exr"), frameChannels(f));
-      std::vector<Light> lights;
-      for (const LightTrack& t : scenario.lights) lights.push_back(t.at(scenario.timeOfFrame(k)));
-      writePngGrey(std::filesystem::path(o.out) / (std::string(name) + ".png"), f.width, f.height, debugComposite(f, lights));
-      for (const auto& [pass, ms] : f.passMs) samples[pass].push_back(ms);
-      rays += f.counters.raysTraced;
-      for (size_t i = 0; i < f.counters.lights.size(); ++i) {
-        lightTotals[i].raysTraced += f.counters.lights[i].raysTraced;
-        lightTotals[i].skippedFacesAway += f.counters.lights[i].skippedFacesAway;
-        lightTotals[i].skippedOutOfRange += f.counters.lights[i].skippedOutOfRange;
-        lightTotals[i].skippedOutsideCone += f.counters.lights[i].skippedOutsideCone;
-        lightTotals[i].samplesBelowHorizon += f.counters.lights[i].samplesBelowHorizon;
-      }
-      last = f.counters;
-    }
-    nlohmann::ordered_json passes = nlohmann::ordered_json::object();
-    for (const auto& [pass, v] : samples) passes[pass] = {{"median_ms", median(v)}, {"samples_ms", v}};
-    nlohmann::ordered_json perLight = nlohmann::ordered_json::array();
-    for (const LightCounters& c : lightTotals) {
-      perLight.push_back({{"rays_traced", c.raysTraced},
-                          {"skipped_faces_away", c.skippedFacesAway},
-                          {"skipped_out_of_range", c.skippedOutOfRange},
-                          {"skipped_outside_cone", c.skippedOutsideCone},
-                          {"samples_below_horizon", c.samplesBelowHorizon}});
-    }
-    double pixels = static_cast<double>(scenario.width) * scenario.height * std::max(frames, 1u);
-    counters = {{"frames", frames},
-                {"rays_traced", rays},
-                {"rays_per_pixel", rays / pixels},
-                {"lights", perLight},
-                {"first_build", {{"blas_ms", first.blasBuildMs}, {"tlas_ms", first.tlasBuildMs}, {"blas_built", first.blasBuilt}}},
-                {"blas_refits", refits},
-                {"blas_rebuilds", rebuilds},
-                {"blas_bytes", last.blasBytes},
-                {"tlas_bytes", last.tlasBytes},
-                {"scratch_bytes", last.scratchBytes},
-                {"triangles", last.triangles}};
-    nlohmann::ordered_json timings = {{"scenario", scenario.name}, {"passes", passes}, {"counters", counters},
-                                      {"device", deviceJson(renderer.device())}};
-    std::ofstream(std::filesystem::path(o.out) / "timings.json") << timings.dump(2) << "\n";
-    std::cout << "wrote " << frames << " frames to " << o.out << "\n";
-  } catch (const RenderError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitScenarioError;
-  } catch (const std::exception& e) {
+    renderFrames(o, *scenario, scene, o.frames.value_or(scenario->frames));
+  } catch (const std::exception& e) {  // a RenderError, or a file that cannot be written
     std::cerr << "error: " << e.what() << "\n";
     return kExitScenarioError;
   }
