@@ -386,20 +386,20 @@ std::vector<std::string> gltfAnimationNames(const fs::path& file, const std::str
   return names;
 }
 
-ScenePart loadGltf(const fs::path& file, const std::string& displayName, const GltfOptions& options,
-                   Scene& scene) {
-  std::vector<uint8_t> bytes = readFile(file, displayName);
-  nlohmann::json json = parseJson(jsonText(bytes, displayName), displayName);
-  fs::path dir = file.parent_path();
+namespace {
 
+void refuseUnsupportedExtensions(const nlohmann::json& json, const std::string& displayName) {
   Diagnostics refused;
   for (auto& [index, name] : unsupportedRequired(json, displayName)) {
     refused.error(displayName, at("extensionsRequired", index),
                   "extension \"" + name + "\" is required by the file but not supported");
   }
   if (!refused.empty()) throw InputError(refused);
+}
 
-  // Missing buffers are reported here, with their field, rather than as tinygltf's bare message.
+// Missing buffers are reported here, with their field, rather than as tinygltf's bare message; the
+// image files are recorded, to be read through OpenImageIO when a material needs one.
+ImageContext externalFiles(const nlohmann::json& json, const fs::path& dir, const std::string& displayName) {
   ImageContext images;
   for (const char* key : {"buffers", "images"}) {
     const nlohmann::json list = json.value(key, nlohmann::json::array());
@@ -417,7 +417,11 @@ ScenePart loadGltf(const fs::path& file, const std::string& displayName, const G
       }
     }
   }
+  return images;
+}
 
+tinygltf::Model parseModel(const std::vector<uint8_t>& bytes, const fs::path& dir, const std::string& displayName,
+                           ImageContext& images) {
   tinygltf::Model model;
   tinygltf::TinyGLTF reader;
   reader.SetImageLoader(recordImage, &images);  // images go through OpenImageIO, and only those needed
@@ -435,115 +439,157 @@ ScenePart loadGltf(const fs::path& file, const std::string& displayName, const G
         displayName, "",
         "not a valid glTF file: " + (err.empty() ? std::string("tinygltf gave no reason") : err));
   }
-  Source src{model, displayName};
-  int clip = options.animation.empty() ? -1 : resolveClip(src, options.animation);
+  return model;
+}
 
-  auto materialBase = static_cast<uint32_t>(scene.materials.size());
-  std::vector<UvChoice> uvs = addMaterials(src, dir, options, images, scene);
-  int defaultMaterial = -1;  // for primitives without one, added only if some primitive needs it
-
-  auto rig = std::make_shared<gltf::Rig>(gltf::buildRig(src));
-  std::vector<glm::mat4> world = gltf::worldMatrices(*rig, gltf::restTransforms(*rig));
-
-  ScenePart part;
-  part.name = displayName;
-  std::map<std::pair<size_t, size_t>, std::shared_ptr<const Mesh>> built;  // (mesh, primitive)
-  std::map<std::pair<size_t, size_t>, uint32_t> rigidIndex;                // shared by every rigid user
-  auto primitiveMesh = [&](size_t m, size_t p) {
-    auto& slot = built[{m, p}];
-    if (!slot) {
-      int mat = model.meshes[m].primitives[p].material;
-      if (mat >= static_cast<int>(model.materials.size())) {
-        throw InputError(displayName, at("meshes", m) + "." + at("primitives", p) + ".material",
-                         "material " + std::to_string(mat) + " does not exist");
-      }
-      if (mat < 0 && defaultMaterial < 0) {
-        Material fallback;
-        fallback.name = displayName + " default material";
-        defaultMaterial = static_cast<int>(scene.addMaterial(std::move(fallback)));
-      }
-      uint32_t sceneMat =
-          mat >= 0 ? materialBase + static_cast<uint32_t>(mat) : static_cast<uint32_t>(defaultMaterial);
-      slot =
-          std::make_shared<const Mesh>(loadPrimitive(src, m, p, mat >= 0 ? uvs[mat] : UvChoice{}, sceneMat));
-    }
-    return slot;
-  };
+// Builds a part from the nodes of a parsed file: one mesh per primitive, shared by every rigid node
+// that uses it; a skinned node gets its own copy to deform.
+class PartBuilder {
+ public:
+  PartBuilder(const Source& src, const fs::path& dir, const GltfOptions& options, ImageContext& images, Scene& scene)
+      : mSrc(src),
+        mModel(src.model),
+        mName(src.displayName),
+        mScene(scene),
+        mMaterialBase(static_cast<uint32_t>(scene.materials.size())),
+        mUvs(addMaterials(src, dir, options, images, scene)),
+        mRig(std::make_shared<gltf::Rig>(gltf::buildRig(src))),
+        mWorld(gltf::worldMatrices(*mRig, gltf::restTransforms(*mRig))) {
+    mPart.name = mName;
+  }
 
   // The default scene (else scene 0; with no scenes, every root node), depth first in file order.
-  std::vector<int> stack;
-  int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : (model.scenes.empty() ? -1 : 0);
-  if (sceneIndex >= static_cast<int>(model.scenes.size())) {
-    throw InputError(displayName, "scene", "scene " + std::to_string(sceneIndex) + " does not exist");
-  }
-  if (sceneIndex >= 0) {
-    stack.assign(model.scenes[sceneIndex].nodes.rbegin(), model.scenes[sceneIndex].nodes.rend());
-  } else {
-    for (auto it = rig->order.rbegin(); it != rig->order.rend(); ++it) {
-      if (rig->nodes[*it].parent < 0) stack.push_back(*it);
+  void addNodes() {
+    std::vector<int> stack;
+    mSceneIndex = mModel.defaultScene >= 0 ? mModel.defaultScene : (mModel.scenes.empty() ? -1 : 0);
+    if (mSceneIndex >= static_cast<int>(mModel.scenes.size())) {
+      throw InputError(mName, "scene", "scene " + std::to_string(mSceneIndex) + " does not exist");
+    }
+    if (mSceneIndex >= 0) {
+      stack.assign(mModel.scenes[mSceneIndex].nodes.rbegin(), mModel.scenes[mSceneIndex].nodes.rend());
+    } else {
+      for (auto it = mRig->order.rbegin(); it != mRig->order.rend(); ++it) {
+        if (mRig->nodes[*it].parent < 0) stack.push_back(*it);
+      }
+    }
+    std::vector<uint8_t> visited(mModel.nodes.size(), 0);
+    while (!stack.empty()) {
+      int n = stack.back();
+      stack.pop_back();
+      std::string scenePath = at("scenes", size_t(std::max(mSceneIndex, 0))) + ".nodes";
+      if (n < 0 || static_cast<size_t>(n) >= mModel.nodes.size()) {
+        throw InputError(mName, scenePath, "node " + std::to_string(n) + " does not exist");
+      }
+      if (visited[n]) throw InputError(mName, scenePath, "node " + std::to_string(n) + " is listed twice");
+      visited[n] = 1;
+      const tinygltf::Node& node = mModel.nodes[n];
+      stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
+      if (node.mesh >= 0) addNode(n);
     }
   }
-  std::vector<uint8_t> visited(model.nodes.size(), 0);
-  while (!stack.empty()) {
-    int n = stack.back();
-    stack.pop_back();
-    std::string scenePath = at("scenes", size_t(std::max(sceneIndex, 0))) + ".nodes";
-    if (n < 0 || static_cast<size_t>(n) >= model.nodes.size()) {
-      throw InputError(displayName, scenePath, "node " + std::to_string(n) + " does not exist");
+
+  // Clip `clip` of the file (-1: none), or else the rest pose of the skinned meshes.
+  ScenePart finish(const GltfOptions& options, int clip) {
+    if (clip >= 0) {
+      gltf::Clip c = gltf::buildClip(mSrc, clip, *mRig);
+      mPart.animations.push_back(gltf::makeGltfAnimation(mRig, std::move(c), options.speed, options.loop));
+    } else if (!mRig->skinned.empty()) {
+      PartState state{mPart.meshes, mPart.instances, std::vector<uint8_t>(mPart.meshes.size(), 0)};
+      gltf::poseAtRest(*mRig, state);
+      mPart.meshes = std::move(state.meshes);
     }
-    if (visited[n])
-      throw InputError(displayName, scenePath, "node " + std::to_string(n) + " is listed twice");
-    visited[n] = 1;
-    const tinygltf::Node& node = model.nodes[n];
-    stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
-    if (node.mesh < 0) continue;
+    return std::move(mPart);
+  }
+
+ private:
+  void addNode(int n) {
+    const tinygltf::Node& node = mModel.nodes[n];
     std::string nodePath = at("nodes", size_t(n));
-    if (static_cast<size_t>(node.mesh) >= model.meshes.size()) {
-      throw InputError(displayName, nodePath + ".mesh",
-                       "mesh " + std::to_string(node.mesh) + " does not exist");
+    if (static_cast<size_t>(node.mesh) >= mModel.meshes.size()) {
+      throw InputError(mName, nodePath + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
     }
-    if (node.skin >= static_cast<int>(rig->skins.size())) {
-      throw InputError(displayName, nodePath + ".skin",
-                       "skin " + std::to_string(node.skin) + " does not exist");
+    if (node.skin >= static_cast<int>(mRig->skins.size())) {
+      throw InputError(mName, nodePath + ".skin", "skin " + std::to_string(node.skin) + " does not exist");
     }
-    for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p) {
+    for (size_t p = 0; p < mModel.meshes[node.mesh].primitives.size(); ++p) {
       std::shared_ptr<const Mesh> mesh = primitiveMesh(size_t(node.mesh), p);
-      auto instance = static_cast<uint32_t>(part.instances.size());
+      auto instance = static_cast<uint32_t>(mPart.instances.size());
       if (node.skin >= 0) {
-        // Each skinned node deforms its own copy, so it gets its own mesh slot (sharing the rest data).
-        size_t joints = rig->skins[node.skin].joints.size();
-        bool bound = !mesh->joints.empty() && mesh->weights.size() == mesh->joints.size() &&
-                     std::all_of(mesh->joints.begin(), mesh->joints.end(), [&](const glm::uvec4& j) {
-                       return j.x < joints && j.y < joints && j.z < joints && j.w < joints;
-                     });
-        if (!bound) {
-          throw InputError(
-              displayName, at("meshes", size_t(node.mesh)) + "." + at("primitives", p) + ".attributes",
-              "skinned by " + nodePath + " but JOINTS_0/WEIGHTS_0 are missing or name joints the skin lacks");
-        }
-        auto slot = static_cast<uint32_t>(part.meshes.size());
-        part.meshes.push_back(mesh);
-        rig->skinned.push_back({slot, node.skin});
-        part.instances.push_back({slot, glm::mat4(1.0f)});  // skinned vertices are in part space already
+        addSkinned(mesh, node, nodePath, p);
       } else {
-        auto [it, added] =
-            rigidIndex.try_emplace({size_t(node.mesh), p}, static_cast<uint32_t>(part.meshes.size()));
-        if (added) part.meshes.push_back(mesh);
-        rig->rigid.push_back({instance, n});
-        part.instances.push_back({it->second, world[n]});
+        auto [it, added] = mRigidIndex.try_emplace({size_t(node.mesh), p}, static_cast<uint32_t>(mPart.meshes.size()));
+        if (added) mPart.meshes.push_back(mesh);
+        mRig->rigid.push_back({instance, n});
+        mPart.instances.push_back({it->second, mWorld[n]});
       }
     }
   }
 
-  if (clip >= 0) {
-    gltf::Clip c = gltf::buildClip(src, clip, *rig);
-    part.animations.push_back(gltf::makeGltfAnimation(rig, std::move(c), options.speed, options.loop));
-  } else if (!rig->skinned.empty()) {
-    PartState state{part.meshes, part.instances, std::vector<uint8_t>(part.meshes.size(), 0)};
-    gltf::poseAtRest(*rig, state);
-    part.meshes = std::move(state.meshes);
+  // Each skinned node deforms its own copy, so it gets its own mesh slot (sharing the rest data).
+  void addSkinned(const std::shared_ptr<const Mesh>& mesh, const tinygltf::Node& node, const std::string& nodePath, size_t p) {
+    size_t joints = mRig->skins[node.skin].joints.size();
+    bool bound = !mesh->joints.empty() && mesh->weights.size() == mesh->joints.size() &&
+                 std::all_of(mesh->joints.begin(), mesh->joints.end(), [&](const glm::uvec4& j) {
+                   return j.x < joints && j.y < joints && j.z < joints && j.w < joints;
+                 });
+    if (!bound) {
+      throw InputError(mName, at("meshes", size_t(node.mesh)) + "." + at("primitives", p) + ".attributes",
+                       "skinned by " + nodePath + " but JOINTS_0/WEIGHTS_0 are missing or name joints the skin lacks");
+    }
+    auto slot = static_cast<uint32_t>(mPart.meshes.size());
+    mPart.meshes.push_back(mesh);
+    mRig->skinned.push_back({slot, node.skin});
+    mPart.instances.push_back({slot, glm::mat4(1.0f)});  // skinned vertices are in part space already
   }
-  return part;
+
+  std::shared_ptr<const Mesh> primitiveMesh(size_t m, size_t p) {
+    auto& slot = mBuilt[{m, p}];
+    if (slot) return slot;
+    int mat = mModel.meshes[m].primitives[p].material;
+    if (mat >= static_cast<int>(mModel.materials.size())) {
+      throw InputError(mName, at("meshes", m) + "." + at("primitives", p) + ".material",
+                       "material " + std::to_string(mat) + " does not exist");
+    }
+    if (mat < 0 && mDefaultMaterial < 0) {
+      Material fallback;
+      fallback.name = mName + " default material";
+      mDefaultMaterial = static_cast<int>(mScene.addMaterial(std::move(fallback)));
+    }
+    uint32_t sceneMat = mat >= 0 ? mMaterialBase + static_cast<uint32_t>(mat) : static_cast<uint32_t>(mDefaultMaterial);
+    slot = std::make_shared<const Mesh>(loadPrimitive(mSrc, m, p, mat >= 0 ? mUvs[mat] : UvChoice{}, sceneMat));
+    return slot;
+  }
+
+  const Source& mSrc;
+  const tinygltf::Model& mModel;
+  const std::string& mName;
+  Scene& mScene;
+  uint32_t mMaterialBase;
+  std::vector<UvChoice> mUvs;
+  int mDefaultMaterial = -1;  // for primitives without one, added only if some primitive needs it
+  std::shared_ptr<gltf::Rig> mRig;
+  std::vector<glm::mat4> mWorld;
+  int mSceneIndex = -1;
+  ScenePart mPart;
+  std::map<std::pair<size_t, size_t>, std::shared_ptr<const Mesh>> mBuilt;  // (mesh, primitive)
+  std::map<std::pair<size_t, size_t>, uint32_t> mRigidIndex;                // shared by every rigid user
+};
+
+}  // namespace
+
+ScenePart loadGltf(const fs::path& file, const std::string& displayName, const GltfOptions& options, Scene& scene) {
+  std::vector<uint8_t> bytes = readFile(file, displayName);
+  nlohmann::json json = parseJson(jsonText(bytes, displayName), displayName);
+  fs::path dir = file.parent_path();
+  refuseUnsupportedExtensions(json, displayName);
+  ImageContext images = externalFiles(json, dir, displayName);
+  tinygltf::Model model = parseModel(bytes, dir, displayName, images);
+  Source src{model, displayName};
+  // Resolved before the materials and meshes are read, so a clip that is not there is the error reported.
+  int clip = options.animation.empty() ? -1 : resolveClip(src, options.animation);
+  PartBuilder builder(src, dir, options, images, scene);
+  builder.addNodes();
+  return builder.finish(options, clip);
 }
 
 }  // namespace sb
