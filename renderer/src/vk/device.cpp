@@ -207,10 +207,11 @@ DeviceInfo describeDevice(VkPhysicalDevice p, uint32_t index) {
 
 // ---- Device ----
 
-Device::Device(const Instance& instance, const std::string& choice, bool forceStaging) : mForceStaging(forceStaging) {
-  std::vector<VkPhysicalDevice> devices = instance.physicalDevices();
-  std::vector<DeviceInfo> infos;
-  for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describeDevice(devices[i], i));
+namespace {
+
+// The device named by `choice` (an index or a name substring), else the first discrete GPU with ray
+// tracing, else any device with it. Throws RenderError saying what each candidate lacks.
+uint32_t pickDevice(const std::vector<DeviceInfo>& infos, const std::string& choice) {
   int picked = -1;
   if (!choice.empty()) {
     bool numeric = std::all_of(choice.begin(), choice.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -226,27 +227,46 @@ Device::Device(const Instance& instance, const std::string& choice, bool forceSt
       for (const std::string& m : infos[picked].missing) missing += "\n  missing: " + m;
       throw RenderError("device '" + infos[picked].name + "' cannot run the renderer:" + missing);
     }
-  } else {
-    for (const DeviceInfo& d : infos) {
-      if (d.rayTracing && d.type == "discrete") { picked = static_cast<int>(d.index); break; }
-    }
-    for (const DeviceInfo& d : infos) {
-      if (picked < 0 && d.rayTracing) picked = static_cast<int>(d.index);
-    }
-    if (picked < 0) {
-      std::string text = "no Vulkan device supports ray tracing:";
-      for (const DeviceInfo& d : infos) {
-        text += "\n  " + d.name + ":";
-        for (const std::string& m : d.missing) text += " " + m;
-      }
-      if (infos.empty()) text += " (the loader reports no devices)";
-      throw RenderError(text);
-    }
+    return static_cast<uint32_t>(picked);
   }
+  for (const DeviceInfo& d : infos) {
+    if (d.rayTracing && d.type == "discrete") return d.index;
+  }
+  for (const DeviceInfo& d : infos) {
+    if (d.rayTracing) return d.index;
+  }
+  std::string text = "no Vulkan device supports ray tracing:";
+  for (const DeviceInfo& d : infos) {
+    text += "\n  " + d.name + ":";
+    for (const std::string& m : d.missing) text += " " + m;
+  }
+  if (infos.empty()) text += " (the loader reports no devices)";
+  throw RenderError(text);
+}
+
+}  // namespace
+
+Device::Device(const Instance& instance, const std::string& choice, bool forceStaging) : mForceStaging(forceStaging) {
+  std::vector<VkPhysicalDevice> devices = instance.physicalDevices();
+  std::vector<DeviceInfo> infos;
+  for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describeDevice(devices[i], i));
+  const uint32_t picked = pickDevice(infos, choice);
   mPhysical = devices[picked];
   mInfo = infos[picked];
   if (mForceStaging) mInfo.uploads = "staged";
+  findQueueFamily();
+  createLogicalDevice();
+  loadEntryPoints();
+  readProperties();
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+  pi.queueFamilyIndex = mQueueFamily;
+  check(vkCreateCommandPool(mDevice, &pi, nullptr, &mPool), "vkCreateCommandPool");
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  check(vkCreateFence(mDevice, &fi, nullptr, &mFence), "vkCreateFence");
+}
 
+void Device::findQueueFamily() {
   uint32_t nq = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(mPhysical, &nq, nullptr);
   std::vector<VkQueueFamilyProperties> families(nq);
@@ -262,7 +282,9 @@ Device::Device(const Instance& instance, const std::string& choice, bool forceSt
     }
   }
   if (!found) throw RenderError("device '" + mInfo.name + "' has no graphics+compute queue");
+}
 
+void Device::createLogicalDevice() {
   std::vector<const char*> extensions = kRequiredExtensions;
   if (mInfo.rayQuery) extensions.push_back(VK_KHR_RAY_QUERY_EXTENSION_NAME);
   FeatureChain f(mInfo.rayQuery, true);
@@ -289,7 +311,9 @@ Device::Device(const Instance& instance, const std::string& choice, bool forceSt
   ci.ppEnabledExtensionNames = extensions.data();
   check(vkCreateDevice(mPhysical, &ci, nullptr, &mDevice), "vkCreateDevice on " + mInfo.name);
   vkGetDeviceQueue(mDevice, mQueueFamily, 0, &mQueue);
+}
 
+void Device::loadEntryPoints() {
   auto load = [&](auto& fn, const char* name) {
     fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(vkGetDeviceProcAddr(mDevice, name));
     if (!fn) throw RenderError(std::string("device lacks entry point ") + name);
@@ -302,7 +326,9 @@ Device::Device(const Instance& instance, const std::string& choice, bool forceSt
   load(mRt.createPipelines, "vkCreateRayTracingPipelinesKHR");
   load(mRt.getGroupHandles, "vkGetRayTracingShaderGroupHandlesKHR");
   load(mRt.cmdTraceRays, "vkCmdTraceRaysKHR");
+}
 
+void Device::readProperties() {
   mRtProps = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_TRACING_PIPELINE_PROPERTIES_KHR};
   mAsProps = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_PROPERTIES_KHR};
   mRtProps.pNext = &mAsProps;
@@ -312,13 +338,6 @@ Device::Device(const Instance& instance, const std::string& choice, bool forceSt
   mRtProps.pNext = nullptr;
   mAsProps.pNext = nullptr;
   mTimestampPeriod = props.properties.limits.timestampPeriod;
-
-  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-  pi.queueFamilyIndex = mQueueFamily;
-  check(vkCreateCommandPool(mDevice, &pi, nullptr, &mPool), "vkCreateCommandPool");
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  check(vkCreateFence(mDevice, &fi, nullptr, &mFence), "vkCreateFence");
 }
 
 Device::~Device() {

@@ -77,6 +77,12 @@ class Device {
   void submitAndWait(VkCommandBuffer cmd) const;
 
  private:
+  // The constructor's steps, in order, once mPhysical and mInfo are chosen.
+  void findQueueFamily();      // one queue for graphics and compute
+  void createLogicalDevice();  // with only the extensions and features the renderer uses
+  void loadEntryPoints();      // the ray-tracing functions
+  void readProperties();       // ray-tracing and AS limits, the timestamp period
+
   VkPhysicalDevice mPhysical = VK_NULL_HANDLE;
   VkDevice mDevice = VK_NULL_HANDLE;
   VkQueue mQueue = VK_NULL_HANDLE;
