@@ -94,6 +94,16 @@ struct Renderer::Impl {
   vk::Readback readback;
 
   FrameResult render(const Scenario& s, const Scene& scene, uint32_t frame);
+  // What the second submission of a frame records, decided once its inputs are bound.
+  struct FrameSetup {
+    bool extraPass = false;  // the non-jittered G-buffer pass (depth_mode: unjittered)
+    bool traced = false;     // a TLAS and at least one light
+    bool denoising = false;
+    const passes::GBufferPass* shading = nullptr;  // the G-buffer the shadow rays start from
+  };
+  std::vector<uint32_t> uploadFrameInputs(const Scenario& s, uint32_t frame, double t);
+  FrameSetup bindFrame(const Scenario& s, const std::vector<uint32_t>& lightTypes);
+  void finishFrame(const Scenario& s, const FrameSetup& f, FrameResult& out);
   void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, bool denoised, FrameResult& out);
   void blendHistory(const Scenario& s, FrameResult& out);
   std::vector<std::vector<float>> history;  // the previous frame's visibility per light (debug.historyWeight)
@@ -136,7 +146,24 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   if (!geometry.instances.empty()) accel.record(cmd, timer, sceneBuffers, geometry, rebuilt, out.counters);
   device.submitAndWait(cmd);
 
-  // --- inputs of submission 2 ---
+  // --- submission 2: raster and shadows ---
+  const std::vector<uint32_t> lightTypes = uploadFrameInputs(s, frame, t);
+  const FrameSetup f = bindFrame(s, lightTypes);
+  cmd = device.beginCommands();
+  gbufferJittered.record(cmd, timer, sceneBuffers);
+  if (f.extraPass) gbufferUnjittered.record(cmd, timer, sceneBuffers);
+  // Without geometry there is nothing to trace against (and no TLAS to bind): every pixel is uncovered.
+  if (f.traced) shadows.record(cmd, timer, lightTypes, s.renderer.adaptive.enabled);
+  if (f.denoising) denoise->record(cmd, timer, static_cast<uint32_t>(lightTypes.size()));
+  device.submitAndWait(cmd);
+
+  finishFrame(s, f, out);
+  return out;
+}
+
+// The frame's uniforms and lights, written where the shaders read them; the light types, which pick
+// each light's raygen.
+std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint32_t frame, double t) {
   std::vector<uint32_t> lightTypes;
   std::vector<shared::ShadowLight> shadowLights;
   for (const LightTrack& track : s.lights) {
@@ -155,37 +182,37 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   vk::ensureSize(lights, device, std::max<size_t>(1, shadowLights.size()) * sizeof(shared::ShadowLight),
                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Memory::Upload);
   lights.write(shadowLights.data(), shadowLights.size() * sizeof(shared::ShadowLight));
+  return lightTypes;
+}
 
+// Sizes the passes' outputs for the scenario and writes the descriptors, before recording: the set may
+// not change while a command buffer uses it.
+Renderer::Impl::FrameSetup Renderer::Impl::bindFrame(const Scenario& s, const std::vector<uint32_t>& lightTypes) {
+  FrameSetup f;
   gbufferJittered.resize(s.width, s.height);
-  bool extraPass = s.renderer.depthMode == DepthMode::Unjittered;
-  if (extraPass) gbufferUnjittered.resize(s.width, s.height);
-  const passes::GBufferPass& shading = extraPass ? gbufferUnjittered : gbufferJittered;
+  f.extraPass = s.renderer.depthMode == DepthMode::Unjittered;
+  if (f.extraPass) gbufferUnjittered.resize(s.width, s.height);
+  f.shading = f.extraPass ? &gbufferUnjittered : &gbufferJittered;
   shadows.resize(s.width, s.height, static_cast<uint32_t>(s.lights.size()));
-
-  // Descriptors are written before recording: the set may not change while a command buffer uses it.
   descriptors.bindBuffer(shared::kBindFrame, uniforms);
   descriptors.bindBuffer(shared::kBindLights, lights);
   sceneBuffers.bind(descriptors);
-  shading.bindOutputs(descriptors);
+  f.shading->bindOutputs(descriptors);
   shadows.bindOutputs(descriptors);
-  bool haveTlas = accel.tlas() != VK_NULL_HANDLE;
+  const bool haveTlas = accel.tlas() != VK_NULL_HANDLE;
   if (haveTlas) descriptors.bindTlas(accel.tlas());
-  const bool denoising = s.renderer.denoiser.enabled && haveTlas && !lightTypes.empty();
-  if (denoising) {
+  f.traced = haveTlas && !lightTypes.empty();
+  f.denoising = s.renderer.denoiser.enabled && f.traced;
+  if (f.denoising) {
     if (!denoise) denoise = std::make_unique<passes::DenoisePass>(device, descriptors);
     denoise->resize(s.width, s.height, static_cast<uint32_t>(s.lights.size()));
     denoise->bindOutputs(descriptors);
   }
+  return f;
+}
 
-  // --- submission 2: raster and shadows ---
-  cmd = device.beginCommands();
-  gbufferJittered.record(cmd, timer, sceneBuffers);
-  if (extraPass) gbufferUnjittered.record(cmd, timer, sceneBuffers);
-  // Without geometry there is nothing to trace against (and no TLAS to bind): every pixel is uncovered.
-  if (haveTlas && !lightTypes.empty()) shadows.record(cmd, timer, lightTypes, s.renderer.adaptive.enabled);
-  if (denoising) denoise->record(cmd, timer, static_cast<uint32_t>(lightTypes.size()));
-  device.submitAndWait(cmd);
-
+// After the frame's fence: timings, counters, the buffers read back, and the debug defects.
+void Renderer::Impl::finishFrame(const Scenario& s, const FrameSetup& f, FrameResult& out) {
   out.passMs = timer.read();
   // debug.delayMs: a host sleep of that length after the frame, added to the pass's measured time, so a
   // cost gate sees a known, exact regression (GPU timestamps cannot see a host sleep).
@@ -196,16 +223,15 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   const std::string blas(toString(Pass::Blas)), tlas(toString(Pass::Tlas));
   out.counters.blasBuildMs = out.passMs.count(blas) ? out.passMs[blas] : 0.0;
   out.counters.tlasBuildMs = out.passMs.count(tlas) ? out.passMs[tlas] : 0.0;
-  readBack(s, shading, denoising, out);
-  if (!haveTlas || lightTypes.empty()) {
+  readBack(s, *f.shading, f.denoising, out);
+  if (!f.traced) {
     for (auto& l : out.lights) std::fill(l.visibility.begin(), l.visibility.end(), 0.0f);
   }
   // Nothing traced, nothing to filter: the denoised buffer is the (all-zero) visibility.
-  if (s.renderer.denoiser.enabled && !denoising) {
+  if (s.renderer.denoiser.enabled && !f.denoising) {
     for (auto& l : out.lights) l.denoised = l.visibility;
   }
   blendHistory(s, out);
-  return out;
 }
 
 // debug.historyWeight: an exponential moving average of visibility with no rejection, the defect a
