@@ -1,5 +1,5 @@
 # shadowbench::reference: the Embree ground truth (reference/README.md).
-add_library(shadowbench_reference
+set(SB_REFERENCE_SOURCES
   src/embree_device.cpp
   src/embree_scene.cpp
   src/filters.cpp
@@ -13,9 +13,20 @@ add_library(shadowbench_reference
   src/reference_cache.cpp
   src/occlusion_bench.cpp
 )
+add_library(shadowbench_reference ${SB_REFERENCE_SOURCES})
 add_library(shadowbench::reference ALIAS shadowbench_reference)
 target_include_directories(shadowbench_reference PUBLIC include PRIVATE src)
 target_link_libraries(shadowbench_reference
+  PUBLIC shadowbench::scene shadowbench::image
+  PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO)
+
+# The same library with only the x86-64 baseline of the packet code (packet_sampling.h:
+# SHADOWBENCH_BASELINE_ONLY), for tests: the CPU picks the AVX2 clones wherever it has AVX2, so without
+# this the baseline clones, what a CPU without AVX2 runs, would never be tested. Not part of the product.
+add_library(shadowbench_reference_baseline STATIC EXCLUDE_FROM_ALL ${SB_REFERENCE_SOURCES})
+target_compile_definitions(shadowbench_reference_baseline PUBLIC SHADOWBENCH_BASELINE_ONLY)
+target_include_directories(shadowbench_reference_baseline PUBLIC include PRIVATE src)
+target_link_libraries(shadowbench_reference_baseline
   PUBLIC shadowbench::scene shadowbench::image
   PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO)
 
