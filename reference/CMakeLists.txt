@@ -22,11 +22,12 @@ target_link_libraries(shadowbench_reference
 
 # The same library with only the x86-64 baseline of the packet code (packet_sampling.h:
 # SHADOWBENCH_BASELINE_ONLY), for tests: the CPU picks the AVX2 clones wherever it has AVX2, so without
-# this the baseline clones, what a CPU without AVX2 runs, would never be tested. Not part of the product.
-add_library(shadowbench_reference_baseline STATIC EXCLUDE_FROM_ALL ${SB_REFERENCE_SOURCES})
-target_compile_definitions(shadowbench_reference_baseline PUBLIC SHADOWBENCH_BASELINE_ONLY)
-target_include_directories(shadowbench_reference_baseline PUBLIC include PRIVATE src)
-target_link_libraries(shadowbench_reference_baseline
+# this the baseline clones, what a CPU without AVX2 runs, would never be tested. Not part of the product
+# (so not named shadowbench_*, and not in the module graph).
+add_library(reference_baseline STATIC EXCLUDE_FROM_ALL ${SB_REFERENCE_SOURCES})
+target_compile_definitions(reference_baseline PUBLIC SHADOWBENCH_BASELINE_ONLY)
+target_include_directories(reference_baseline PUBLIC include PRIVATE src)
+target_link_libraries(reference_baseline
   PUBLIC shadowbench::scene shadowbench::image
   PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO)
 
