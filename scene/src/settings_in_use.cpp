@@ -139,6 +139,18 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
   return std::nullopt;
 }
 
+std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::string_view pass) {
+  const std::optional<Pass> p = findPass(pass);
+  if (!p) return std::nullopt;
+  if (std::string_view why = untimedReason(*p); !why.empty()) return std::string(why);
+  if (*p == Pass::GbufferUnjittered && sc.renderer.depthMode != DepthMode::Unjittered)
+    return std::string("the non-jittered G-buffer pass runs only with renderer.depth_mode \"unjittered\"");
+  if (*p == Pass::Denoise && !sc.renderer.denoiser.enabled)
+    return "the denoise pass runs only with the denoiser, and " +
+           switchState(s.child("renderer").child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
+  return std::nullopt;
+}
+
 std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light) {
   const std::string name(m.name);
   if (m.kind == MetricKind::Cost || m.kind == MetricKind::Other) {

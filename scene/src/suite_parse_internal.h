@@ -36,6 +36,8 @@ struct Unmeasured {
   std::string_view field;
   std::string why;
 };
+// Why no frame of the scenario times `pass` (a known pass name), or nothing when the renderer times it.
+std::optional<std::string> untimedPass(const Node& scenario, const Scenario& sc, std::string_view pass);
 std::optional<Unmeasured> unmeasured(const Node& scenario, const Scenario& sc, const MetricInfo& m, BufferName b, Region region,
                                      int light);
 

@@ -199,6 +199,10 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
             r.error(childPath(delay.path(), pass), "unknown pass \"" + pass + "\"");
             continue;
           }
+          if (std::string_view why = untimedReason(*findPass(pass)); !why.empty()) {
+            r.error(childPath(delay.path(), pass), "a delay on pass \"" + pass + "\" would time a pass no frame has: " + std::string(why));
+            continue;
+          }
           rs.debug.delayMs[pass] = r.number(delay, pass, 0.0, 0.0, 10000.0);
         }
       }
@@ -267,7 +271,11 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, 
     if (info && !info->needsPass && g.has("pass")) c.r.error(g.child("pass"), "metric " + gate.metric + " is not per pass");
     if (!gate.pass.empty()) {
       const auto& passes = passNames();
-      if (std::find(passes.begin(), passes.end(), gate.pass) == passes.end()) c.r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
+      if (std::find(passes.begin(), passes.end(), gate.pass) == passes.end()) {
+        c.r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
+      } else if (auto why = measured ? untimedPass(s, sc, gate.pass) : std::nullopt) {
+        c.r.error(g.child("pass"), "no frame of this scenario times pass \"" + gate.pass + "\": " + *why);
+      }
     }
     gate.buffer = parseBuffer(c.r, g);
     gate.region = c.r.enumeration(g, "region", gate.region, kRegions);

@@ -81,6 +81,16 @@ const std::vector<std::string_view>& passNames() {
   return k;
 }
 
+std::string_view untimedReason(Pass p) {
+  switch (p) {
+    case Pass::VertexTransform: return "skinning and vertex animation run on the CPU (Scene::at): no pass is timed as vertex_transform yet";
+    case Pass::ShadowMaps: return "shadow maps are not implemented yet";
+    case Pass::Adaptive: return "both adaptive phases are timed as the shadows pass";
+    case Pass::Composite: return "the composite is a debug image made on the CPU, not a timed pass";
+    default: return {};
+  }
+}
+
 const char* toString(Verdict v) {
   switch (v) {
     case Verdict::Pass: return "pass";

@@ -57,6 +57,9 @@ const std::vector<EnumName<Pass>>& passTable();
 std::string_view toString(Pass p);
 std::optional<Pass> findPass(std::string_view name);
 const std::vector<std::string_view>& passNames();
+// Why no frame is ever timed as `p` (a pass still to come, or work timed under another name); empty
+// for the passes the renderer times. A cost gate or a debug delay on such a pass could never be judged.
+std::string_view untimedReason(Pass p);
 
 // ---- Verdicts. A gate's, a control's (against its expectation to fail) and a scenario's.
 enum class Verdict { Pass, Fail, Inconclusive, Skipped };
