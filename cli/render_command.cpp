@@ -4,6 +4,7 @@
 #include "engine_factory.h"
 #include "suite_input.h"
 
+#include "shadowbench/harness/statistics.h"
 #include "shadowbench/image/channel_image.h"
 #include "shadowbench/renderer/composite.h"
 #include "shadowbench/renderer/renderer.h"
@@ -31,13 +32,6 @@ struct RenderOptions {
   std::string device;
   std::optional<uint32_t> frames;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 nlohmann::ordered_json deviceJson(const DeviceInfo& d) {
   return {{"name", d.name},           {"type", d.type},

@@ -3,8 +3,6 @@
 #include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/vocabulary/files.h"
 
-#include <fstream>
-#include <unistd.h>
 
 namespace sb {
 

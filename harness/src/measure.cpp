@@ -23,13 +23,10 @@ std::string lightSuffix(uint32_t light) { return "/light" + std::to_string(light
 
 // The renderer's channel for a buffer, or null when it wrote none.
 const std::vector<float>* bufferChannel(const ChannelImage& img, BufferName b, uint32_t light) {
-  switch (b) {
-    // Final has no writer yet (the parser refuses gates on it); accumulated is not a frame's buffer
-    // (see accumulatedMetrics).
-    case BufferName::Final:
-    case BufferName::Accumulated: return nullptr;
-    default: return img.find(channelName(*sb::bufferChannel(b), light));
-  }
+  // None for final (no writer yet; the parser refuses gates on it) and accumulated (not a frame's
+  // buffer: see accumulatedMetrics).
+  const std::optional<LightChannel> c = sb::bufferChannel(b);
+  return c ? img.find(channelName(*c, light)) : nullptr;
 }
 
 // The regions of this scenario: its reference's depths are NDC depths of its camera.

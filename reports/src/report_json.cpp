@@ -2,9 +2,7 @@
 
 #include <chrono>
 #include <ctime>
-#include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace sb {
 

@@ -194,12 +194,13 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
         r.error(delay, "expected an object of pass name to milliseconds, got " + describe(delay.value()));
       } else {
         for (const auto& [pass, v] : delay.value().items()) {
-          const KeyList& names = suiteKeys("renderer.debug.delay_ms");
-          if (std::find(names.begin(), names.end(), pass) == names.end()) {
+          // The key table's delay_ms keys are the pass names (suite_keys.cpp).
+          const std::optional<Pass> p = findPass(pass);
+          if (!p) {
             r.error(childPath(delay.path(), pass), "unknown pass \"" + pass + "\"");
             continue;
           }
-          if (std::string_view why = untimedReason(*findPass(pass)); !why.empty()) {
+          if (std::string_view why = untimedReason(*p); !why.empty()) {
             r.error(childPath(delay.path(), pass), "a delay on pass \"" + pass + "\" would time a pass no frame has: " + std::string(why));
             continue;
           }
@@ -270,8 +271,7 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, 
     if (info && info->needsPass && gate.pass.empty()) c.r.error(childPath(g.path(), "pass"), "metric " + gate.metric + " needs the pass it times");
     if (info && !info->needsPass && g.has("pass")) c.r.error(g.child("pass"), "metric " + gate.metric + " is not per pass");
     if (!gate.pass.empty()) {
-      const auto& passes = passNames();
-      if (std::find(passes.begin(), passes.end(), gate.pass) == passes.end()) {
+      if (!findPass(gate.pass)) {
         c.r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
       } else if (auto why = measured ? untimedPass(s, sc, gate.pass) : std::nullopt) {
         c.r.error(g.child("pass"), "no frame of this scenario times pass \"" + gate.pass + "\": " + *why);

@@ -19,7 +19,7 @@ namespace sb::passes {
 
 class GBufferPass {
  public:
-  // `name` is the timer's pass name; `camera` is shared::kCamera*.
+  // `pass` is what the timer calls it (gbuffer or gbuffer_unjittered); `camera` is shared::kCamera*.
   GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, Pass pass, uint32_t camera);
 
   void resize(uint32_t width, uint32_t height);
