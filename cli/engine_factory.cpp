@@ -37,6 +37,9 @@ class VulkanEngine : public RendererEngine {
     out.counters["as_bytes"] = static_cast<double>(c.blasBytes + c.tlasBytes);
     out.counters["blas_built"] = static_cast<double>(c.blasBuilt);
     out.counters["blas_refit"] = static_cast<double>(c.blasRefit);
+    uint64_t retraced = 0;
+    for (const LightCounters& l : c.lights) retraced += l.raysRetraced;
+    out.counters["rays_retraced"] = static_cast<double>(retraced);
     for (size_t i = 0; i < c.lights.size(); ++i) {
       std::string l = ".light" + std::to_string(i);
       out.counters["rays_skipped_faces_away" + l] = static_cast<double>(c.lights[i].skippedFacesAway);

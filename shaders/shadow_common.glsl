@@ -69,6 +69,14 @@ void shadowPixel(uvec2 pixel) {
   }
   vec3 origin = offsetRayOrigin(p, n, frame.normalOffset);
   uint seed = pixelSeed(pixel, frame.tileSize, frame.frameIndex, frame.seedFrameIndex, frame.seedBase);
+  // debug.retrace: a hash of the pixel's 8x8 block picks the blocks that take the fractional extra
+  // trace, the same every frame, so the extra work is steady. Whole blocks, not scattered pixels: a
+  // SIMD group pays for a trace if any of its lanes takes one, and a fifth of scattered pixels would
+  // slow nearly every group.
+  uvec2 block = pixel / 8u;
+  float extraTraces = floor(frame.retrace);
+  if (float(pcgHash(block.x + block.y * 65536u + 0x5DEECE66u) >> 8) < fract(frame.retrace) * 16777216.0) extraTraces += 1.0;
+  uint retraces = uint(extraTraces);
   float sum = 0.0;
   float nearest = kNoBlocker;
   uint traced = 0u;
@@ -76,11 +84,20 @@ void shadowPixel(uvec2 pixel) {
     ShadowRay r = sampleLight(L, p, n, randomSquare(seed, i));
     if (r.tMax < 0.0) continue;  // below the horizon: a blocked sample, counted as V = 0
     ShadowPayload hit = traceShadow(origin, r.direction, r.tMax);
+    for (uint k = 0u; k < retraces; ++k) {
+      // The same ray again. Its answer is kept only where visibility is below -1 - retrace, which it
+      // never is; a bound the compiler cannot know (a uniform) keeps the trace live, where a constant
+      // would let range analysis prove the branch dead and drop the trace. V and hitT stay the first
+      // trace's (a GPU may accept a different blocker the second time).
+      ShadowPayload again = traceShadow(origin, r.direction, r.tMax);
+      if (again.visibility < -1.0 - frame.retrace) hit = again;
+    }
     ++traced;
     sum += hit.visibility;
     nearest = min(nearest, hit.hitT);
   }
   atomicAdd(counters[pc.light * kCounterCount + kCounterRaysTraced], traced);
+  if (retraces > 0u) atomicAdd(counters[pc.light * kCounterCount + kCounterRaysRetraced], traced * retraces);
   atomicAdd(counters[pc.light * kCounterCount + kCounterSamplesBelowHorizon], frame.raysPerPixel - traced);
   float v = sum / float(frame.raysPerPixel);
   visibility[plane] = v;

@@ -76,6 +76,7 @@ shared::FrameUniforms frameUniforms(const Scenario& s, uint32_t frame) {
   u.visibilityThreshold = r.adaptive.visibilityThreshold;
   u.hitTThreshold = r.adaptive.hitTThreshold;
   u.adaptivePhase2Never = r.debug.adaptivePhase2Never ? 1u : 0u;
+  u.retrace = r.debug.retrace;
   u.lightCount = static_cast<uint32_t>(s.lights.size());
   u.pixelSpread = static_cast<float>(2.0 * std::tan(glm::radians(static_cast<double>(pose.fovYDeg)) / 2.0) / s.height);
   u.denoiseRadius = r.denoiser.radius;

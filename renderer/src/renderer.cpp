@@ -297,6 +297,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuf
       c.skippedOutOfRange = k[shared::kCounterSkipOutOfRange];
       c.skippedOutsideCone = k[shared::kCounterSkipOutsideCone];
       c.samplesBelowHorizon = k[shared::kCounterSamplesBelowHorizon];
+      c.raysRetraced = k[shared::kCounterRaysRetraced];
     }
     out.counters.raysTraced += c.raysTraced;
     out.counters.lights.push_back(c);

@@ -163,6 +163,26 @@ TEST(Settings, LightSizeScaleWidensThePenumbraTheRendererSees) {
   EXPECT_GT(doubled, normal + normal / 2) << normal << " partly lit pixels at the true size, " << doubled << " at twice it";
 }
 
+// The cost-gate workload: each ray traced again retrace times on average, and nothing the frame
+// writes changes.
+TEST(Settings, RetraceTracesRaysAgainAndChangesNothing) {
+  Scenario plain = softEdge({{"rays_per_pixel", 2}});
+  Scenario all = softEdge({{"rays_per_pixel", 2}, {"debug", {{"retrace", 2.0}}}});
+  Scenario quarter = softEdge({{"rays_per_pixel", 2}, {"debug", {{"retrace", 0.25}}}});
+  FrameResult a = render(plain);
+  FrameResult b = render(all);
+  FrameResult q = render(quarter);
+  ASSERT_GT(a.counters.raysTraced, 1000u);
+  EXPECT_EQ(a.counters.lights[0].raysRetraced, 0u);
+  EXPECT_EQ(b.counters.lights[0].raysRetraced, 2 * b.counters.raysTraced) << "every traced ray is traced twice more";
+  EXPECT_EQ(a.counters.raysTraced, b.counters.raysTraced) << "the repeats are not counted as the algorithm's rays";
+  double share = static_cast<double>(q.counters.lights[0].raysRetraced) / static_cast<double>(q.counters.raysTraced);
+  EXPECT_NEAR(share, 0.25, 0.1) << "a quarter of the 8x8 blocks (16 in this image) trace once more";
+  EXPECT_EQ(differing(a.lights[0].visibility, b.lights[0].visibility), 0u);
+  EXPECT_EQ(differing(a.lights[0].hitT, b.lights[0].hitT), 0u);
+  EXPECT_EQ(differing(a.lights[0].visibility, q.lights[0].visibility), 0u);
+}
+
 // A CPU-side defect (Renderer::Impl::blendHistory): frame 1 is (1 - w) of its own visibility and w of
 // frame 0's; frame 0 starts the history again.
 TEST(Settings, HistoryWeightBlendsThePreviousFrameIn) {

@@ -128,7 +128,8 @@ Json rendererJson(const RendererSettings& r) {
                            {"resolution", r.shadowMaps.resolution}}},
       {"debug", Json{{"alpha_test", r.debug.alphaTest}, {"translucent_layer_weight", r.debug.translucentLayerWeight},
                      {"adaptive_phase2_never", r.debug.adaptivePhase2Never}, {"light_size_scale", r.debug.lightSizeScale},
-                     {"history_weight", r.debug.historyWeight}, {"delay_ms", delay}}},
+                     {"history_weight", r.debug.historyWeight}, {"retrace", r.debug.retrace},
+                     {"delay_ms", delay}}},
   };
 }
 

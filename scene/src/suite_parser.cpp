@@ -189,6 +189,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     rs.debug.adaptivePhase2Never = r.boolean(d, "adaptive_phase2_never", rs.debug.adaptivePhase2Never);
     rs.debug.lightSizeScale = static_cast<float>(r.number(d, "light_size_scale", rs.debug.lightSizeScale, 0.0, 10.0));
     rs.debug.historyWeight = static_cast<float>(r.number(d, "history_weight", rs.debug.historyWeight, 0.0, 0.99));
+    rs.debug.retrace = static_cast<float>(r.number(d, "retrace", rs.debug.retrace, 0.0, 8.0));
     if (Node delay = d.child("delay_ms"); !delay.missing()) {
       if (!delay.value().is_object()) {
         r.error(delay, "expected an object of pass name to milliseconds, got " + describe(delay.value()));

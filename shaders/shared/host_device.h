@@ -47,6 +47,7 @@ SB_CONST uint kCounterSkipFacesAway = 1u;
 SB_CONST uint kCounterSkipOutOfRange = 2u;
 SB_CONST uint kCounterSkipOutsideCone = 3u;
 SB_CONST uint kCounterSamplesBelowHorizon = 4u;
+SB_CONST uint kCounterRaysRetraced = 5u;  // debug.retrace's extra traces, not in kCounterRaysTraced
 SB_CONST uint kCounterCount = 8u;  // room to grow without changing the stride
 
 SB_CONST uint kDepthJittered = 0u;
@@ -99,7 +100,8 @@ struct FrameUniforms {
   uint denoiseEdgeStopping;
   float denoiseDepthSigma;
   float denoiseNormalSigma;
-  uint pad0, pad1, pad2;        // to a multiple of 16 bytes, as std430 rounds the struct
+  float retrace;                // debug.retrace: extra traces of each phase-1 ray, on average
+  uint pad1, pad2;              // to a multiple of 16 bytes, as std430 rounds the struct
 };
 
 struct PushConstants {

@@ -23,6 +23,7 @@ struct LightCounters {
   uint64_t skippedOutOfRange = 0;   // skipReason 2
   uint64_t skippedOutsideCone = 0;  // skipReason 3
   uint64_t samplesBelowHorizon = 0; // counted blocked without tracing
+  uint64_t raysRetraced = 0;        // debug.retrace's extra traces, not in raysTraced
 };
 
 struct FrameCounters {

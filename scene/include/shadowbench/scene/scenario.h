@@ -102,6 +102,10 @@ struct DebugSettings {
   bool adaptivePhase2Never = false;           // phase 2 never casts its extra rays
   float lightSizeScale = 1.0f;                // the renderer samples lights this many times their size
   float historyWeight = 0.0f;                 // share of the previous frame's visibility blended in
+  // Extra traces of each phase-1 ray, on average (the result unchanged): floor(retrace) for every
+  // pixel and one more for a share frac(retrace) of them. Real GPU work for cost gates to catch,
+  // unlike delayMs, a host sleep the GPU timestamps never see.
+  float retrace = 0.0f;
   std::map<std::string, double> delayMs;      // pass name -> extra milliseconds
   bool operator==(const DebugSettings&) const = default;
 };
