@@ -11,10 +11,12 @@ add_executable(shadowbench
   run_command.cpp
   calibrate_command.cpp
   engine_factory.cpp
+  run_identity.cpp
+  store_command.cpp
 )
 target_include_directories(shadowbench PRIVATE .)
 target_link_libraries(shadowbench PRIVATE shadowbench::reference shadowbench::renderer shadowbench::image shadowbench::harness
-  shadowbench::reports shadowbench::scene shadowbench::vocabulary CLI11::CLI11)
+  shadowbench::reports shadowbench::store shadowbench::scene shadowbench::vocabulary CLI11::CLI11)
 target_compile_definitions(shadowbench PRIVATE SHADOWBENCH_VERSION="${PROJECT_VERSION}")
 # The binary sits at the top of the build folder: $BUILD_DIR/shadowbench.
 set_target_properties(shadowbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,10 +1,12 @@
 // `shadowbench bless RUN_DIR`: makes a run's results the baseline, recording who, why and the commit.
 // By default only scenarios that failed or have no baseline yet; --all for every measured one.
 #include "commands.h"
+#include "run_identity.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
 #include "shadowbench/reports/report_read.h"
+#include "shadowbench/store/store.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
 #include <fnmatch.h>
@@ -23,6 +25,7 @@ struct BlessOptions {
   std::string glob = "*";
   std::string why;
   std::string by;
+  std::string store;  // empty: SHADOWBENCH_STORE, else none
   bool all = false;
 };
 
@@ -42,6 +45,17 @@ int runBless(const BlessOptions& o) {
     return kExitBadInput;
   }
   BlessInfo info{o.by.empty() ? whoAmI() : o.by, o.why, report.run.commit, utcNow(), report.run.id};
+  // The store hears of each blessing too, so its history says why a baseline moved; opened first, so
+  // a store that cannot be written stops the blessing before any file changes.
+  std::unique_ptr<store::Store> resultStore;
+  if (std::string uri = storeUri(o.store); !uri.empty()) {
+    try {
+      resultStore = store::Store::open(uri);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --store: " << e.what() << "\n";
+      return kExitStoreError;
+    }
+  }
   size_t blessed = 0, skipped = 0;
   for (const ScenarioResult& s : report.scenarios) {
     if (fnmatch(o.glob.c_str(), s.name.c_str(), 0) != 0) continue;
@@ -57,6 +71,14 @@ int runBless(const BlessOptions& o) {
       continue;
     }
     saveBaseline(dir, s.suite, s.name, {{s.metrics, s.passes, s.metricSpread}, info});
+    if (resultStore) {
+      try {
+        resultStore->recordBlessing({s.suite, s.name, info.runId, info.by, info.why, info.commit, info.at});
+      } catch (const std::exception& e) {
+        std::cerr << "error: --store: " << e.what() << " (the baseline file is written)\n";
+        return kExitStoreError;
+      }
+    }
     std::cout << "bless " << s.suite << "/" << s.name << " (" << (isNew ? "new" : toString(s.status)) << ") -> "
               << baselineFile(dir, s.suite, s.name).string() << "\n";
     ++blessed;
@@ -76,6 +98,7 @@ Command addBlessCommand(CLI::App& app) {
   sub->add_option("--baseline", o->baselineDir, "Baseline folder (default: baselines/ beside each suite file)");
   sub->add_option("--scenario", o->glob, "Only scenarios whose names match this glob");
   sub->add_option("--by", o->by, "Who blesses (default: $USER)");
+  sub->add_option("--store", o->store, "Also record each blessing in this results store (default: $SHADOWBENCH_STORE)");
   sub->add_flag("--all", o->all, "Bless every measured scenario, not only failing or new ones");
   return {sub, [o] { return runBless(*o); }};
 }

@@ -20,5 +20,6 @@ Command addDevicesCommand(CLI::App& app);
 Command addBlessCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
+Command addStoreCommand(CLI::App& app);
 
 }  // namespace sb::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   commands.push_back(sb::cli::addDevicesCommand(app));
   commands.push_back(sb::cli::addBlessCommand(app));
   commands.push_back(sb::cli::addCalibrateCommand(app));
+  commands.push_back(sb::cli::addStoreCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

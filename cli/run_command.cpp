@@ -1,16 +1,16 @@
 // `shadowbench run SUITE...`: every selected scenario through the renderer and the reference,
 // metrics, gates and controls; report.json, report.html, benchmark.json and junit.xml after each scenario.
 #include "commands.h"
-#include "suite_input.h"
 #include "engine_factory.h"
+#include "run_identity.h"
+#include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
 #include "shadowbench/harness/runner.h"
 #include "shadowbench/reports/report_files.h"
 #include "shadowbench/reports/report_json.h"
 #include "shadowbench/scene/suite_parser.h"
-
-#include <unistd.h>
+#include "shadowbench/store/store_sink.h"
 
 #include <cstdio>
 #include <functional>
@@ -26,7 +26,8 @@ struct RunCommandOptions {
   std::string out = "out/run";
   std::string glob = "*";
   std::string baseline;  // empty: baselines/ beside each suite
-  std::string shard = "1/1";
+  std::string store;  // empty: SHADOWBENCH_STORE, else no store
+  IdentityOptions identity;
   EngineOptions engines;
 };
 
@@ -39,23 +40,14 @@ bool parseShard(const std::string& s, uint32_t& k, uint32_t& n) {
   return true;
 }
 
-std::string commandOutput(const char* cmd) {
-  std::string out;
-  if (FILE* p = ::popen(cmd, "r")) {
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    ::pclose(p);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
-
 // Prints one line per scenario as it finishes, and keeps the report files current. Each result
 // gets the values of the baseline its gates compared with, for report.html to show beside the run's.
 class ConsoleAndReport : public ResultSink {
  public:
   using StoredLookup = std::function<std::optional<StoredBaseline>(const std::string& suite, const std::string& scenario)>;
   ConsoleAndReport(ReportFilesSink& report, StoredLookup baselines) : mReport(report), mBaselines(std::move(baselines)) {}
+  void runBegin(const RunInfo& run) override { mReport.runBegin(run); }
+  void runFinish(const RunInfo& run) override { mReport.runFinish(run); }
   void scenarioDone(const ScenarioResult& r) override {
     std::cout << toString(r.status) << "  " << r.suite << "/" << r.name << " (" << static_cast<int>(r.seconds + 0.5) << " s)";
     if (r.status == Status::Error) std::cout << ": " << r.error;
@@ -89,8 +81,8 @@ class ConsoleAndReport : public ResultSink {
 int runRun(const RunCommandOptions& o) {
   RunOptions ro;
   ro.scenarioGlob = o.glob;
-  if (!parseShard(o.shard, ro.shardIndex, ro.shardCount)) {
-    std::cerr << "error: --shard: expected K/N with 1 <= K <= N, got \"" << o.shard << "\"\n";
+  if (!parseShard(o.identity.shard, ro.shardIndex, ro.shardCount)) {
+    std::cerr << "error: --shard: expected K/N with 1 <= K <= N, got \"" << o.identity.shard << "\"\n";
     return kExitBadInput;
   }
   std::optional<std::vector<Suite>> read = readSuites(o.suites);
@@ -100,16 +92,25 @@ int runRun(const RunCommandOptions& o) {
   std::filesystem::create_directories(out);
   ro.outDir = out;
 
+  // The store first: a store that cannot be opened (or is newer than this build) stops the run
+  // before any work, with nothing written to it.
+  std::unique_ptr<store::Store> resultStore;
+  if (std::string uri = storeUri(o.store); !uri.empty()) {
+    try {
+      resultStore = store::Store::open(uri);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --store: " << e.what() << "\n";
+      return kExitStoreError;
+    }
+  }
+
   std::optional<Engines> engines = makeEngines(o.engines);
   if (!engines) return kExitScenarioError;
   std::unique_ptr<RendererEngine>& renderer = engines->renderer;
   std::unique_ptr<ReferenceEngine>& reference = engines->reference;
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
-  std::string start = utcNow();
-  RunInfo info{start + "-" + std::to_string(::getpid()), o.suites, start, "", commandOutput("git rev-parse HEAD 2>/dev/null"), host,
-               renderer->device()};
-  ReportFilesSink report(out, info, HtmlOptions{o.out, "shadowbench", o.baseline});
+  ro.run = runIdentity(o.suites, o.identity);
+  ro.run.device = renderer->device();
+  ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
   auto storedBaseline = [&](const std::string& suite, const std::string& scenario) -> std::optional<StoredBaseline> {
     for (const Suite& s : suites) {
       if (s.name != suite) continue;
@@ -118,14 +119,32 @@ int runRun(const RunCommandOptions& o) {
     }
     return std::nullopt;
   };
-  ConsoleAndReport sink(report, storedBaseline);
+  ConsoleAndReport console(report, storedBaseline);
+  std::optional<store::StoreSink> storeSink;
+  std::vector<ResultSink*> sinks{&console};
+  if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string()));
+  SinkList sink(sinks);
   BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
     if (auto b = storedBaseline(suite, scenario)) return b->data;
     return std::nullopt;
   };
-  RunSummary summary = runSuites(suites, *renderer, *reference, baselines, ro, sink);
-  report.finish(utcNow());
+  RunSummary summary;
+  try {
+    summary = runSuites(suites, *renderer, *reference, baselines, ro, sink);
+  } catch (const store::StoreError& e) {  // from runBegin: nothing has run yet
+    std::cerr << "error: --store: " << e.what() << "\n";
+    return kExitStoreError;
+  }
   std::cout << "report: " << (out / "report.html").string() << " (also report.json, junit.xml, benchmark.json in " << out.string() << ")\n";
+  if (storeSink) {
+    for (const std::string& e : storeSink->errors()) std::cerr << "error: --store: " << e << "\n";
+    if (!storeSink->errors().empty()) {
+      std::cerr << "error: --store: the run stays incomplete in " << resultStore->where() << " (the report files hold every result)\n";
+      // A failed gate stays the headline; otherwise the lost history is.
+      return summary.exitCode == kExitGateFailed ? kExitGateFailed : kExitStoreError;
+    }
+    std::cout << "stored: run " << ro.run.id << " in " << resultStore->where() << "\n";
+  }
   return summary.exitCode;
 }
 
@@ -138,7 +157,10 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--out", o->out, "Output folder (report.json, junit.xml, images)");
   sub->add_option("--scenario", o->glob, "Only scenarios whose names match this glob");
   sub->add_option("--baseline", o->baseline, "Baseline folder (default: baselines/ beside each suite)");
-  sub->add_option("--shard", o->shard, "Run shard K of N (1-based), e.g. 2/4");
+  sub->add_option("--shard", o->identity.shard, "Run shard K of N (1-based), e.g. 2/4");
+  sub->add_option("--store", o->store, "Results store: a SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE; none)");
+  sub->add_option("--branch", o->identity.branch, "The branch the run is from (default: the CI's variables, else git)");
+  sub->add_option("--run-group", o->identity.group, "Ties the shards of one run together (default: $SHADOWBENCH_RUN_GROUP, the CI's pipeline id, else the run's id)");
   sub->add_option("--device", o->engines.device, "Vulkan device name or index");
   sub->add_option("--cache", o->engines.cache, "Reference cache folder");
   return {sub, [o] { return runRun(*o); }};

@@ -30,6 +30,11 @@ add_test(NAME e2e.reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_e2e.sh
 set_tests_properties(e2e.reference PROPERTIES LABELS e2e TIMEOUT 300)
 add_test(NAME e2e.device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)
 set_tests_properties(e2e.device_check PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
+add_test(NAME e2e.store_sqlite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-sqlite sqlite)
+set_tests_properties(e2e.store_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
+add_test(NAME e2e.store_postgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-postgres postgres
+         ${CMAKE_BINARY_DIR}/postgres/uri)
+set_tests_properties(e2e.store_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 FIXTURES_REQUIRED postgres)
 add_subdirectory(proofs)
 
 # The repository stands alone: no citation of documents outside it, no dead link in its markdown, and

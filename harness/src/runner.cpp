@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <set>
 #include <stdexcept>
 
@@ -166,6 +167,8 @@ std::vector<std::pair<size_t, size_t>> selectScenarios(const std::vector<Suite>&
 RunSummary runSuites(const std::vector<Suite>& suites, RendererEngine& renderer, ReferenceEngine& reference,
                      const BaselineLookup& baselines, const RunOptions& o, ResultSink& sink) {
   RunSummary summary;
+  RunInfo run = o.run;
+  sink.runBegin(run);
   for (auto [i, j] : selectScenarios(suites, o)) {
     const Suite& suite = suites[i];
     const Scenario& s = suite.scenarios[j];
@@ -186,7 +189,19 @@ RunSummary runSuites(const std::vector<Suite>& suites, RendererEngine& renderer,
     summary.results.push_back(std::move(r));
   }
   summary.exitCode = exitCodeFor(summary.results);
+  run.end = utcNow();
+  run.exitCode = summary.exitCode;
+  sink.runFinish(run);
   return summary;
+}
+
+std::string utcNow() {
+  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
 int exitCodeFor(const std::vector<ScenarioResult>& results) {

@@ -12,8 +12,14 @@ void ReportFilesSink::scenarioDone(const ScenarioResult& r) {
   write();
 }
 
-void ReportFilesSink::finish(const std::string& end) {
-  mRun.end = end;
+void ReportFilesSink::runBegin(const RunInfo& run) {
+  double spent = mRun.reportSeconds;
+  mRun = run;
+  mRun.reportSeconds = spent;
+}
+
+void ReportFilesSink::runFinish(const RunInfo& run) {
+  runBegin(run);
   write();
 }
 

@@ -90,20 +90,22 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
   std::map<std::string, double> seconds{{"reports", run.reportSeconds}};
   for (const ScenarioResult& r : results)
     for (const auto& [part, s] : r.harnessSeconds) seconds[part] += s;
-  Json runJ{{"id", run.id}, {"suites", run.suites}, {"start", run.start}, {"end", run.end.empty() ? Json(nullptr) : Json(run.end)},
-            {"commit", run.commit.empty() ? Json(nullptr) : Json(run.commit)}, {"host", run.host}, {"device", device},
+  auto orNull = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
+  Json runJ{{"id", run.id},
+            {"group", run.group.empty() ? run.id : run.group},
+            {"suites", run.suites},
+            {"suite_hash", run.suiteHash},
+            {"start", run.start},
+            {"end", orNull(run.end)},
+            {"commit", orNull(run.commit)},
+            {"branch", orNull(run.branch)},
+            {"host", run.host},
+            {"cpu_model", run.cpuModel},
+            {"shard", run.shard},
+            {"device", device},
             {"harness_seconds", seconds}};
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
               {"exit_code", exitCodeFor(results)}};
-}
-
-std::string utcNow() {
-  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 }  // namespace sb

@@ -27,8 +27,7 @@ struct Reader {
 };
 
 Status statusFrom(const std::string& s, const Reader& r, const std::string& path) {
-  for (Status st : {Status::Pass, Status::Fail, Status::Inconclusive, Status::Error})
-    if (s == toString(st)) return st;
+  if (std::optional<Status> st = parseStatus(s)) return *st;
   throw InputError(r.file, path, "expected pass, fail, inconclusive or error, got \"" + s + "\"");
 }
 
@@ -44,7 +43,25 @@ ReadReport readReport(const std::filesystem::path& path) {
   out.run.id = r.str(run, "id", "run");
   out.run.start = r.str(run, "start", "run");
   out.run.host = r.str(run, "host", "run");
-  if (run.contains("commit") && run["commit"].is_string()) out.run.commit = run["commit"].get<std::string>();
+  // Reports written before the run's identity grew (group, branch, ...) lack these: read what is there.
+  auto optional = [&](const char* key, std::string& into) {
+    if (run.contains(key) && run[key].is_string()) into = run[key].get<std::string>();
+  };
+  optional("commit", out.run.commit);
+  optional("group", out.run.group);
+  optional("suite_hash", out.run.suiteHash);
+  optional("branch", out.run.branch);
+  optional("cpu_model", out.run.cpuModel);
+  optional("shard", out.run.shard);
+  optional("end", out.run.end);
+  if (run.contains("suites") && run["suites"].is_array())
+    for (const Json& s : run["suites"])
+      if (s.is_string()) out.run.suites.push_back(s.get<std::string>());
+  if (const auto d = run.find("device"); d != run.end() && d->is_object()) {
+    auto field = [&](const char* key) { return d->contains(key) && (*d)[key].is_string() ? (*d)[key].get<std::string>() : std::string(); };
+    out.run.device = {field("name"), field("driver"), field("driver_version"), field("mesa_version")};
+  }
+  if (const auto e = j.find("exit_code"); e != j.end() && e->is_number_integer()) out.run.exitCode = e->get<int>();
   const Json& scenarios = r.get(j, "scenarios", "", Json::value_t::array, "an array");
   for (size_t i = 0; i < scenarios.size(); ++i) {
     std::string at = "scenarios[" + std::to_string(i) + "]";

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(argv[1]);
   sb::ReportFilesSink sink(argv[1], sb::sampleRun());
   for (const sb::ScenarioResult& r : sb::sampleResults()) sink.scenarioDone(r);
-  sink.finish("2026-12-13T17:00:00Z");
+  sb::RunInfo done = sb::sampleRun();
+  done.end = "2026-12-13T17:00:00Z";
+  sink.runFinish(done);
   return 0;
 }

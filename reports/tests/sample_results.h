@@ -60,8 +60,20 @@ inline std::vector<ScenarioResult> sampleResults() {
 }
 
 inline RunInfo sampleRun() {
-  return {"20261213-165500-ab12", {"suites/smoke.json"}, "2026-12-13T16:55:00Z", "2026-12-13T16:56:40Z", "0123abcd", "ci-runner-1",
-          {"llvmpipe (LLVM 15.0.6, 256 bits)", "llvmpipe", "25.0.7", "25.0.7"}};
+  RunInfo r;
+  r.id = "20261213-165500-ab12";
+  r.group = "nightly-20261213";
+  r.suites = {"suites/smoke.json"};
+  r.suiteHash = "5b0a9e11c3d2e1f0";
+  r.start = "2026-12-13T16:55:00Z";
+  r.end = "2026-12-13T16:56:40Z";
+  r.commit = "0123abcd";
+  r.branch = "main";
+  r.host = "ci-runner-1";
+  r.cpuModel = "AMD EPYC 7B13";
+  r.device = {"llvmpipe (LLVM 15.0.6, 256 bits)", "llvmpipe", "25.0.7", "25.0.7"};
+  r.exitCode = 1;
+  return r;
 }
 
 }  // namespace sb

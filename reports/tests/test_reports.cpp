@@ -57,7 +57,9 @@ TEST(ReportFiles, EveryFileIsRewrittenAfterEveryScenario) {
   EXPECT_NE(readFile(dir / "junit.xml").find("tests=\"3\""), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(readFile(dir / "benchmark.json"))["benchmarks"].size(), 6u);  // 3 frames, 3 aggregates
   sink.scenarioDone(results[1]);
-  sink.finish("2026-12-13T17:00:00Z");
+  RunInfo done = sampleRun();
+  done.end = "2026-12-13T17:00:00Z";
+  sink.runFinish(done);
   auto last = nlohmann::json::parse(readFile(dir / "report.json"));
   EXPECT_EQ(last["scenarios"].size(), 2u);
   EXPECT_EQ(last["run"]["end"], "2026-12-13T17:00:00Z");

@@ -117,6 +117,12 @@ std::optional<ControlVerdict> parseControlVerdict(std::string_view s) {
   return std::nullopt;
 }
 
+std::optional<Status> parseStatus(std::string_view s) {
+  for (Status v : {Status::Pass, Status::Fail, Status::Inconclusive, Status::Error})
+    if (s == toString(v)) return v;
+  return std::nullopt;
+}
+
 const char* toString(Status s) {
   switch (s) {
     case Status::Pass: return "pass";

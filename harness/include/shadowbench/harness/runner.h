@@ -6,6 +6,7 @@
 #include "shadowbench/harness/engines.h"
 #include "shadowbench/harness/gates.h"
 #include "shadowbench/harness/measure.h"
+#include "shadowbench/harness/run_info.h"
 #include "shadowbench/harness/scenario_result.h"
 
 #include <filesystem>
@@ -23,12 +24,36 @@ struct RunOptions {
   std::filesystem::path outDir;    // images go under outDir/<suite>/<scenario>/; empty: none
   uint32_t maxReruns = 1;          // an inconclusive scenario is rerun with twice the frames, this often
   MeasureOptions measure;
+  RunInfo run;  // handed to the sinks; the runner fills in its end and exit code
 };
 
+// Where results go as the run makes them: the report files, the results store. A sink that cannot
+// take the run at all (a store it cannot write) throws from runBegin, before any work is done.
 class ResultSink {
  public:
   virtual ~ResultSink() = default;
+  virtual void runBegin(const RunInfo&) {}
   virtual void scenarioDone(const ScenarioResult& result) = 0;
+  // After the last scenario, with the run's end and exit code.
+  virtual void runFinish(const RunInfo&) {}
+};
+
+// Hands every event to each sink in turn.
+class SinkList : public ResultSink {
+ public:
+  explicit SinkList(std::vector<ResultSink*> sinks) : mSinks(std::move(sinks)) {}
+  void runBegin(const RunInfo& run) override {
+    for (ResultSink* s : mSinks) s->runBegin(run);
+  }
+  void scenarioDone(const ScenarioResult& r) override {
+    for (ResultSink* s : mSinks) s->scenarioDone(r);
+  }
+  void runFinish(const RunInfo& run) override {
+    for (ResultSink* s : mSinks) s->runFinish(run);
+  }
+
+ private:
+  std::vector<ResultSink*> mSinks;
 };
 
 // Where baselines come from; returns nothing for a scenario without one.

@@ -14,9 +14,10 @@ class ReportFilesSink : public ResultSink {
  public:
   ReportFilesSink(std::filesystem::path dir, RunInfo run, HtmlOptions html = {})
       : mDir(std::move(dir)), mRun(std::move(run)), mHtml(std::move(html)) {}
+  void runBegin(const RunInfo& run) override;
   void scenarioDone(const ScenarioResult& r) override;
-  // Records the end time and writes every file once more.
-  void finish(const std::string& end);
+  // Records the end and exit code and writes every file once more.
+  void runFinish(const RunInfo& run) override;
   const std::vector<ScenarioResult>& results() const { return mResults; }
 
  private:

@@ -9,6 +9,7 @@ enum ExitCode : int {
   kExitBadInput = 2,       // a malformed suite, a missing file or asset, an unknown option
   kExitScenarioError = 3,  // a scenario errored and none failed
   kExitInconclusive = 4,   // only inconclusive results remained after the reruns
+  kExitStoreError = 5,     // the results store could not be opened or written; the report files are whole
 };
 
 }  // namespace sb

@@ -71,5 +71,6 @@ std::optional<ControlVerdict> parseControlVerdict(std::string_view s);
 
 enum class Status { Pass, Fail, Inconclusive, Error };
 const char* toString(Status s);
+std::optional<Status> parseStatus(std::string_view s);
 
 }  // namespace sb

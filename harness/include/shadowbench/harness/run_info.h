@@ -1,0 +1,32 @@
+#pragma once
+// A run's identity, as report.json's `run` object and the results store keep it: what ran (suites
+// and a hash of their files), from which source (commit, branch), on what (device, driver, Mesa, host
+// and its CPU model: on lavapipe the device string is the same on every CPU, so cost series are kept
+// per CPU model), when, and the run group that ties the shards of one nightly together.
+#include "shadowbench/harness/engines.h"
+
+#include <string>
+#include <vector>
+
+namespace sb {
+
+struct RunInfo {
+  std::string id;
+  std::string group;      // the run group: the shards of one nightly share it; a lone run is its own
+  std::vector<std::string> suites;
+  std::string suiteHash;  // of the suite files' bytes, in the order given
+  std::string start;      // ISO 8601, UTC
+  std::string end;        // empty while the run goes on
+  std::string commit;     // empty when unknown
+  std::string branch;     // empty when unknown
+  std::string host;
+  std::string cpuModel;
+  std::string shard = "1/1";
+  EngineDevice device;
+  int exitCode = -1;            // -1 while the run goes on
+  double reportSeconds = 0.0;   // spent writing the report files so far (all writes before this one)
+};
+
+std::string utcNow();  // ISO 8601 with seconds, e.g. 2026-12-13T16:55:14Z
+
+}  // namespace sb

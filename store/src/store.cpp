@@ -1,0 +1,261 @@
+#include "shadowbench/store/store.h"
+
+#include "database.h"
+#include "migrations.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+
+namespace sb::store {
+
+namespace {
+
+using Json = nlohmann::json;
+
+Value text(const std::string& s) { return s; }
+Value real(const std::optional<double>& v) { return v ? Value(*v) : Value(std::monostate{}); }
+
+std::string samplesText(const std::vector<double>& samples) { return Json(samples).dump(); }
+
+std::vector<double> samplesFrom(const std::string& s) {
+  std::vector<double> out;
+  Json j = Json::parse(s, nullptr, false);
+  if (j.is_array())
+    for (const Json& x : j)
+      if (x.is_number()) out.push_back(x.get<double>());
+  return out;
+}
+
+bool isPostgresUri(const std::string& uri) { return uri.rfind("postgresql://", 0) == 0 || uri.rfind("postgres://", 0) == 0; }
+
+std::unique_ptr<Database> openDatabase(const std::string& uri) {
+  if (isPostgresUri(uri)) return openPostgres(uri);
+  std::string path = uri.rfind("sqlite:", 0) == 0 ? uri.substr(7) : uri;
+  if (path.empty()) throw StoreError("the store's URI is empty: give a SQLite file path or a postgresql:// URI");
+  return openSqlite(path);
+}
+
+// ISO 8601 (UTC, seconds) of `iso` minus `days` days; `iso` empty: now.
+std::string daysBefore(const std::string& iso, int days) {
+  std::tm tm{};
+  if (iso.empty()) {
+    std::time_t t = std::time(nullptr);
+    gmtime_r(&t, &tm);
+  } else if (!strptime(iso.c_str(), "%Y-%m-%dT%H:%M:%S", &tm)) {
+    throw StoreError("not an ISO 8601 time: \"" + iso + "\"");
+  }
+  std::time_t t = timegm(&tm) - static_cast<std::time_t>(days) * 86400;
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+constexpr const char* kRunColumns =
+    "r.id, r.run_group, r.complete, r.suites, r.suite_hash, r.commit_sha, r.branch, r.device, r.driver, r.driver_version, "
+    "r.mesa_version, r.host, r.cpu_model, r.shard, r.started_at, r.ended_at, r.exit_code, r.run_dir, "
+    "(SELECT COUNT(*) FROM scenarios s WHERE s.run_id = r.id)";
+
+StoredRun runFrom(const Row& row) {
+  StoredRun out;
+  RunInfo& i = out.info;
+  i.id = row.text(0);
+  i.group = row.text(1);
+  out.complete = row.integer(2) != 0;
+  Json suites = Json::parse(row.text(3), nullptr, false);
+  if (suites.is_array())
+    for (const Json& s : suites)
+      if (s.is_string()) i.suites.push_back(s.get<std::string>());
+  i.suiteHash = row.text(4);
+  i.commit = row.text(5);
+  i.branch = row.text(6);
+  i.device = {row.text(7), row.text(8), row.text(9), row.text(10)};
+  i.host = row.text(11);
+  i.cpuModel = row.text(12);
+  i.shard = row.text(13);
+  i.start = row.text(14);
+  i.end = row.text(15);
+  i.exitCode = row.isNull(16) ? -1 : static_cast<int>(row.integer(16));
+  out.runDir = row.text(17);
+  out.scenarios = row.integer(18);
+  return out;
+}
+
+std::string placeholders(size_t first, size_t n) {
+  std::string s;
+  for (size_t k = 0; k < n; ++k) s += (k ? ", $" : "$") + std::to_string(first + k);
+  return s;
+}
+
+}  // namespace
+
+Store::Store(std::unique_ptr<Database> db) : mDb(std::move(db)) {}
+Store::~Store() = default;
+
+std::unique_ptr<Store> Store::open(const std::string& uri) {
+  try {
+    std::unique_ptr<Database> db = openDatabase(uri);
+    migrate(*db, kStoreSchemaVersion, SHADOWBENCH_VERSION);
+    return std::unique_ptr<Store>(new Store(std::move(db)));
+  } catch (const DatabaseError& e) {
+    throw StoreError(e.what());
+  }
+}
+
+int Store::schemaVersion() const { return storedSchemaVersion(*mDb); }
+std::string Store::where() const { return mDb->where(); }
+
+void Store::beginRun(const RunInfo& run, const std::string& runDir) {
+  if (!mDb->query("SELECT 1 FROM runs WHERE id = $1", {run.id}).empty())
+    throw StoreError(where() + ": run " + run.id + " is already in the store");
+  try {
+    mDb->exec(
+        "INSERT INTO runs (id, run_group, complete, suites, suite_hash, commit_sha, branch, device, driver, driver_version, mesa_version, host, "
+        "cpu_model, shard, started_at, run_dir, shadowbench_version) VALUES ($1, $2, 0, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16)",
+        {run.id, run.group.empty() ? run.id : run.group, Json(run.suites).dump(), run.suiteHash, run.commit, run.branch, run.device.name,
+         run.device.driver, run.device.driverVersion, run.device.mesaVersion, run.host, run.cpuModel, run.shard, run.start, runDir,
+         text(SHADOWBENCH_VERSION)});
+  } catch (const DatabaseError& e) {
+    throw StoreError(std::string("recording run ") + run.id + ": " + e.what());
+  }
+}
+
+void Store::addScenario(const std::string& runId, const ScenarioResult& r) {
+  try {
+    Transaction t(*mDb);
+    std::vector<Row> runRow = mDb->query("SELECT complete FROM runs WHERE id = $1", {runId});
+    if (runRow.empty()) throw StoreError(where() + ": no run " + runId + " to add " + r.suite + "/" + r.name + " to");
+    if (runRow[0].integer(0) != 0) throw StoreError(where() + ": run " + runId + " is complete; " + r.suite + "/" + r.name + " comes too late");
+    if (!mDb->query("SELECT 1 FROM scenarios WHERE run_id = $1 AND suite = $2 AND name = $3", {runId, r.suite, r.name}).empty())
+      throw StoreError(where() + ": run " + runId + " already holds " + r.suite + "/" + r.name);
+    double load[1] = {0.0};
+    Value load1 = ::getloadavg(load, 1) == 1 ? Value(load[0]) : Value(std::monostate{});
+    int64_t id = mDb->query("INSERT INTO scenarios (run_id, suite, name, status, error, seconds, load_1m) VALUES ($1, $2, $3, $4, $5, $6, $7) RETURNING id",
+                            {runId, r.suite, r.name, text(toString(r.status)), r.error, r.seconds, load1})
+                     .at(0)
+                     .integer(0);
+    for (const auto& [key, v] : r.metrics) {
+      auto spread = r.metricSpread.find(key);
+      mDb->exec("INSERT INTO metrics (scenario_id, metric, value, note, spread) VALUES ($1, $2, $3, $4, $5)",
+                {id, key, real(v.value), v.note, real(spread == r.metricSpread.end() ? std::nullopt : std::optional<double>(spread->second))});
+    }
+    for (const auto& [pass, p] : r.passes)
+      mDb->exec("INSERT INTO passes (scenario_id, pass_name, median_ms, samples_ms) VALUES ($1, $2, $3, $4)", {id, pass, p.medianMs, samplesText(p.samplesMs)});
+    for (const auto& [counter, v] : r.counters)
+      mDb->exec("INSERT INTO counters (scenario_id, counter, value) VALUES ($1, $2, $3)", {id, counter, v});
+    auto gates = [&](const std::string& control, const std::vector<GateResult>& gs) {
+      for (const GateResult& g : gs)
+        mDb->exec("INSERT INTO gates (scenario_id, control, gate, metric, comparison, threshold, value, note, verdict, reason) "
+                  "VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)",
+                  {id, control, g.name, g.metric, g.comparison, g.threshold, real(g.value.value), g.value.note, text(toString(g.verdict)), g.reason});
+    };
+    gates("", r.gates);
+    for (const ControlResult& c : r.controls) {
+      mDb->exec("INSERT INTO controls (scenario_id, control, verdict, error) VALUES ($1, $2, $3, $4)", {id, c.name, text(toString(c.verdict)), c.error});
+      gates(c.name, c.gates);
+    }
+    t.done();
+  } catch (const DatabaseError& e) {
+    throw StoreError(std::string("recording ") + r.suite + "/" + r.name + " of run " + runId + ": " + e.what());
+  }
+}
+
+void Store::finishRun(const RunInfo& run) {
+  try {
+    mDb->exec("UPDATE runs SET complete = 1, ended_at = $2, exit_code = $3 WHERE id = $1", {run.id, run.end, static_cast<int64_t>(run.exitCode)});
+  } catch (const DatabaseError& e) {
+    throw StoreError(std::string("finishing run ") + run.id + ": " + e.what());
+  }
+}
+
+std::vector<StoredRun> Store::runs(size_t limit) const {
+  std::vector<StoredRun> out;
+  for (const Row& row : mDb->query(std::string("SELECT ") + kRunColumns + " FROM runs r ORDER BY r.started_at DESC, r.id DESC LIMIT $1",
+                                   {static_cast<int64_t>(limit)}))
+    out.push_back(runFrom(row));
+  return out;
+}
+
+std::optional<StoredRun> Store::run(const std::string& id) const {
+  std::vector<Row> rows = mDb->query(std::string("SELECT ") + kRunColumns + " FROM runs r WHERE r.id = $1", {id});
+  if (rows.empty()) return std::nullopt;
+  return runFrom(rows[0]);
+}
+
+std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, const std::string& excludeRun) const {
+  std::vector<Row> rows = mDb->query(
+      "SELECT s.id, r.id, r.commit_sha, r.started_at, s.status FROM scenarios s JOIN runs r ON r.id = s.run_id "
+      "WHERE r.complete = 1 AND s.suite = $1 AND s.name = $2 AND (CAST($3 AS TEXT) = '' OR r.branch = $3) "
+      "AND (CAST($4 AS TEXT) = '' OR r.device = $4) AND (CAST($5 AS TEXT) = '' OR r.cpu_model = $5) AND r.id <> $6 "
+      "ORDER BY r.started_at DESC, r.id DESC LIMIT $7",
+      {k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns)});
+  std::vector<HistoryEntry> out(rows.size());
+  std::map<int64_t, HistoryEntry*> byId;
+  std::vector<Value> ids;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    HistoryEntry& e = out[rows.size() - 1 - i];  // oldest first
+    e.runId = rows[i].text(1);
+    e.commit = rows[i].text(2);
+    e.start = rows[i].text(3);
+    e.status = parseStatus(rows[i].text(4)).value_or(Status::Error);
+    byId[rows[i].integer(0)] = &e;
+    ids.emplace_back(std::in_place_type<int64_t>, rows[i].integer(0));
+  }
+  if (ids.empty()) return out;
+  const std::string in = " IN (" + placeholders(1, ids.size()) + ")";
+  for (const Row& m : mDb->query("SELECT scenario_id, metric, value, note, spread FROM metrics WHERE scenario_id" + in, ids)) {
+    HistoryEntry& e = *byId.at(m.integer(0));
+    std::optional<double> v = m.optionalReal(2);
+    e.metrics[m.text(1)] = v ? MetricValue::of(*v) : MetricValue::none(m.text(3));
+    if (std::optional<double> s = m.optionalReal(4)) e.metricSpread[m.text(1)] = *s;
+  }
+  for (const Row& p : mDb->query("SELECT scenario_id, pass_name, median_ms, samples_ms FROM passes WHERE scenario_id" + in, ids))
+    byId.at(p.integer(0))->passes[p.text(1)] = PassStats{p.real(2), samplesFrom(p.text(3))};
+  return out;
+}
+
+std::map<std::string, Status> Store::scenarioStatuses(const std::string& runId) const {
+  std::map<std::string, Status> out;
+  for (const Row& row : mDb->query("SELECT suite, name, status FROM scenarios WHERE run_id = $1", {runId}))
+    out[row.text(0) + "/" + row.text(1)] = parseStatus(row.text(2)).value_or(Status::Error);
+  return out;
+}
+
+size_t Store::prune(const PruneOptions& o) {
+  try {
+    Transaction t(*mDb);
+    size_t gone = 0;
+    if (o.keepDays) gone += mDb->query("DELETE FROM runs WHERE started_at < $1 RETURNING id", {daysBefore(o.now, *o.keepDays)}).size();
+    if (o.keepRuns)
+      gone += mDb->query("DELETE FROM runs WHERE id NOT IN (SELECT id FROM runs ORDER BY started_at DESC, id DESC LIMIT $1) RETURNING id",
+                         {static_cast<int64_t>(*o.keepRuns)})
+                  .size();
+    t.done();
+    return gone;
+  } catch (const DatabaseError& e) {
+    throw StoreError(std::string("pruning: ") + e.what());
+  }
+}
+
+void Store::recordBlessing(const Blessing& b) {
+  try {
+    mDb->exec("INSERT INTO blessings (suite, scenario, run_id, blessed_by, why, commit_sha, blessed_at) VALUES ($1, $2, $3, $4, $5, $6, $7)",
+              {b.suite, b.scenario, b.runId, b.by, b.why, b.commit, b.at});
+  } catch (const DatabaseError& e) {
+    throw StoreError(std::string("recording the blessing of ") + b.suite + "/" + b.scenario + ": " + e.what());
+  }
+}
+
+std::vector<Blessing> Store::blessings(const std::string& suite, const std::string& scenario) const {
+  std::vector<Blessing> out;
+  for (const Row& row : mDb->query("SELECT suite, scenario, run_id, blessed_by, why, commit_sha, blessed_at FROM blessings WHERE suite = $1 AND "
+                                   "scenario = $2 ORDER BY id",
+                                   {suite, scenario}))
+    out.push_back({row.text(0), row.text(1), row.text(2), row.text(3), row.text(4), row.text(5), row.text(6)});
+  return out;
+}
+
+}  // namespace sb::store
