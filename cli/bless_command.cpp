@@ -70,7 +70,12 @@ int runBless(const BlessOptions& o) {
       ++skipped;
       continue;
     }
-    saveBaseline(dir, s.suite, s.name, {{s.metrics, s.passes, s.metricSpread}, info});
+    StoredBaseline b;
+    b.data.metrics = s.metrics;
+    b.data.passes = s.passes;
+    b.data.metricSpread = s.metricSpread;
+    b.blessed = info;
+    saveBaseline(dir, s.suite, s.name, b);
     if (resultStore) {
       try {
         resultStore->recordBlessing({s.suite, s.name, info.runId, info.by, info.why, info.commit, info.at});

@@ -21,5 +21,6 @@ Command addBlessCommand(CLI::App& app);
 Command addRunCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
 Command addStoreCommand(CLI::App& app);
+Command addMergeCommand(CLI::App& app);
 
 }  // namespace sb::cli

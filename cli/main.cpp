@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   commands.push_back(sb::cli::addBlessCommand(app));
   commands.push_back(sb::cli::addCalibrateCommand(app));
   commands.push_back(sb::cli::addStoreCommand(app));
+  commands.push_back(sb::cli::addMergeCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

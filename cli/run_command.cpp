@@ -10,6 +10,7 @@
 #include "shadowbench/reports/report_files.h"
 #include "shadowbench/reports/report_json.h"
 #include "shadowbench/scene/suite_parser.h"
+#include "shadowbench/store/history_baseline.h"
 #include "shadowbench/store/store_sink.h"
 
 #include <cstdio>
@@ -27,6 +28,8 @@ struct RunCommandOptions {
   std::string glob = "*";
   std::string baseline;  // empty: baselines/ beside each suite
   std::string store;  // empty: SHADOWBENCH_STORE, else no store
+  bool baselineFromStore = false;
+  size_t baselineRuns = kDefaultBaselineRuns;
   IdentityOptions identity;
   EngineOptions engines;
 };
@@ -92,6 +95,10 @@ int runRun(const RunCommandOptions& o) {
   std::filesystem::create_directories(out);
   ro.outDir = out;
 
+  if (o.baselineFromStore && storeUri(o.store).empty()) {
+    std::cerr << "error: --baseline-from-store: no store: give --store URI or set SHADOWBENCH_STORE\n";
+    return kExitBadInput;
+  }
   // The store first: a store that cannot be opened (or is newer than this build) stops the run
   // before any work, with nothing written to it.
   std::unique_ptr<store::Store> resultStore;
@@ -124,7 +131,15 @@ int runRun(const RunCommandOptions& o) {
   std::vector<ResultSink*> sinks{&console};
   if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string()));
   SinkList sink(sinks);
+  // From the store, the history of this scenario on this branch, device and CPU model; the suite's
+  // cost gates share its family-wise significance level (history_gate.h).
+  HistoryOptions history;
+  history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
   BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
+    if (o.baselineFromStore) {
+      store::SeriesKey key{suite, scenario, ro.run.branch, ro.run.device.name, ro.run.cpuModel};
+      return store::baselineFromHistory(resultStore->history(key, o.baselineRuns, ro.run.id, true), history);
+    }
     if (auto b = storedBaseline(suite, scenario)) return b->data;
     return std::nullopt;
   };
@@ -159,6 +174,9 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--baseline", o->baseline, "Baseline folder (default: baselines/ beside each suite)");
   sub->add_option("--shard", o->identity.shard, "Run shard K of N (1-based), e.g. 2/4");
   sub->add_option("--store", o->store, "Results store: a SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE; none)");
+  sub->add_flag("--baseline-from-store", o->baselineFromStore,
+                "Gates compare with the last runs of the same suite, scenario, branch, device and CPU model in the store, not a baseline folder");
+  sub->add_option("--baseline-runs", o->baselineRuns, "How many earlier runs --baseline-from-store reads (default 20)")->check(CLI::Range(1, 1000));
   sub->add_option("--branch", o->identity.branch, "The branch the run is from (default: the CI's variables, else git)");
   sub->add_option("--run-group", o->identity.group, "Ties the shards of one run together (default: $SHADOWBENCH_RUN_GROUP, the CI's pipeline id, else the run's id)");
   sub->add_option("--device", o->engines.device, "Vulkan device name or index");

@@ -11,6 +11,7 @@ add_library(shadowbench_store
   src/migrations.cpp
   src/store.cpp
   src/store_sink.cpp
+  src/history_baseline.cpp
 )
 add_library(shadowbench::store ALIAS shadowbench_store)
 target_include_directories(shadowbench_store PUBLIC include PRIVATE src)

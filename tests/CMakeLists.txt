@@ -35,6 +35,16 @@ set_tests_properties(e2e.store_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 6
 add_test(NAME e2e.store_postgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-postgres postgres
          ${CMAKE_BINARY_DIR}/postgres/uri)
 set_tests_properties(e2e.store_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 FIXTURES_REQUIRED postgres)
+add_test(NAME e2e.store_history_sqlite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/store-history-sqlite sqlite)
+# The cost proofs time the renderer: alone on the machine, not beside other tests.
+set_tests_properties(e2e.store_history_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 900 RUN_SERIAL ON)
+add_test(NAME e2e.store_history_postgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/store-history-postgres postgres ${CMAKE_BINARY_DIR}/postgres/uri)
+set_tests_properties(e2e.store_history_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 900 FIXTURES_REQUIRED postgres RUN_SERIAL ON)
+add_test(NAME e2e.merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/merge_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/merge)
+# Equal statuses need the smoke suite's cost control to fail in each of the three runs: alone too.
+set_tests_properties(e2e.merge PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600 RUN_SERIAL ON)
 add_subdirectory(proofs)
 
 # The repository stands alone: no citation of documents outside it, no dead link in its markdown, and

@@ -47,6 +47,27 @@ GateResult baselineGate(const GateSpec& g, const std::string& key, const MetricV
     r.reason = "no baseline for this scenario: `shadowbench bless` a run to make one";
     return r;
   }
+  if (baseline->fromHistory && baseline->historyRuns < baseline->history.minRuns) {
+    r.verdict = Verdict::Skipped;
+    r.reason = "the store holds " + std::to_string(baseline->historyRuns) + " comparable runs of this scenario, fewer than the " +
+               std::to_string(baseline->history.minRuns) + " a baseline from history needs";
+    return r;
+  }
+  if (info && info->needsPass && baseline->fromHistory) {
+    auto run = passes.find(g.pass);
+    if (run == passes.end()) {
+      r.reason = "no timing samples of pass " + g.pass + " in this run";
+      return r;
+    }
+    auto h = baseline->passHistoryMs.find(g.pass);
+    HistoryOptions o = baseline->history;
+    o.minEffect = g.threshold;
+    HistoryComparison c =
+        compareWithHistory(h == baseline->passHistoryMs.end() ? std::vector<double>{} : h->second, lowerQuartile(run->second.samplesMs), o);
+    r.verdict = c.verdict;
+    r.reason = c.reason;
+    return r;
+  }
   if (info && info->needsPass) {
     auto base = baseline->passes.find(g.pass);
     auto run = passes.find(g.pass);
@@ -109,6 +130,17 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
     out.push_back(std::move(worst));
   }
   return out;
+}
+
+size_t costGateCount(const std::vector<Suite>& suites) {
+  size_t n = 0;
+  for (const Suite& suite : suites)
+    for (const Scenario& s : suite.scenarios)
+      for (const GateSpec& g : s.gates) {
+        const MetricInfo* info = findMetric(g.metric);
+        n += g.comparison == Comparison::Baseline && info && info->needsPass;
+      }
+  return n;
 }
 
 Status scenarioStatus(const std::vector<GateResult>& gates, const std::vector<ControlResult>& controls) {

@@ -143,7 +143,10 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
   perOffset.insert(perOffset.begin(), r.metrics);
   r.metricSpread = spreadOver(perOffset);
   r.curves = measureCurves(first, scene, r.metrics, renderer, reference, o, deadline, r.harnessSeconds);
-  BaselineScenario healthy{r.metrics, r.passes, r.metricSpread};
+  BaselineScenario healthy;
+  healthy.metrics = r.metrics;
+  healthy.passes = r.passes;
+  healthy.metricSpread = r.metricSpread;
   for (const ControlSpec& c : s.knownBad) {
     r.controls.push_back(runControl(s, c, healthy, renderer, reference, o, deadline, r.harnessSeconds));
   }

@@ -18,6 +18,15 @@ double median(std::vector<double> v) {
   return (lo + hi) / 2.0;
 }
 
+double lowerQuartile(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  double pos = 0.25 * static_cast<double>(v.size() - 1);
+  size_t lo = static_cast<size_t>(pos);
+  double frac = pos - static_cast<double>(lo);
+  return lo + 1 < v.size() ? v[lo] + frac * (v[lo + 1] - v[lo]) : v[lo];
+}
+
 TestResult mannWhitneyU(const std::vector<double>& a, const std::vector<double>& b) {
   const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
   if (a.empty() || b.empty()) return {};

@@ -86,6 +86,13 @@ TEST(Junit, OneCasePerScenarioGateAndControlWithFailuresExplained) {
 namespace sb {
 namespace {
 
+TEST(ReportRead, WritingWhatWasReadGivesTheSameReport) {
+  auto text = [](const ReadReport& r) { return reportJson(r.run, r.scenarios).dump(2); };
+  ReadReport r = readReport(std::filesystem::path(REPORTS_TEST_DATA) / "golden_report.json");
+  RunInfo run = sampleRun();
+  EXPECT_EQ(text(r), reportJson(run, sampleResults()).dump(2));
+}
+
 TEST(ReportRead, ReadsBackWhatWasWritten) {
   ReadReport r = readReport(std::filesystem::path(REPORTS_TEST_DATA) / "golden_report.json");
   ASSERT_EQ(r.scenarios.size(), 3u);

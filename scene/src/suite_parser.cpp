@@ -536,6 +536,31 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
       if (defaults.has(k)) r.error(defaults.child(k), std::string(k) + " is per scenario and cannot be a default");
     }
   }
+  // Suite-wide cost gates: every scenario whose frames time the pass gets a baseline gate on it,
+  // named cost-<pass>, unless it has its own gate of that name.
+  struct CostGate {
+    std::string pass;
+    double threshold = 0.1;
+    std::string path;
+  };
+  std::vector<CostGate> costGates;
+  if (Node cg = top.child("cost_gates"); !cg.missing() && r.array(cg, 0, 64)) {
+    for (size_t i = 0; i < cg.value().size(); ++i) {
+      Node g = cg.element(i);
+      if (!r.object(g, suiteKeys("cost_gate"))) {
+        if (!g.isObject()) r.error(g, "expected {\"pass\": name, \"threshold\": relative change}, got " + describe(g.value()));
+        continue;
+      }
+      CostGate gate{r.string(g, "pass", "", true), r.number(g, "threshold", 0.1, 0.0, 10.0, true), g.path()};
+      if (!gate.pass.empty() && !findPass(gate.pass)) {
+        r.error(g.child("pass"), "unknown pass \"" + gate.pass + "\"");
+      } else if (std::string_view why = gate.pass.empty() ? "" : untimedReason(*findPass(gate.pass)); !why.empty()) {
+        r.error(g.child("pass"), "no frame ever times pass \"" + gate.pass + "\": " + std::string(why));
+      } else if (!gate.pass.empty()) {
+        costGates.push_back(std::move(gate));
+      }
+    }
+  }
   Node scenarios = top.child("scenarios");
   if (scenarios.missing()) {
     r.error("scenarios", "missing required array of scenarios");
@@ -551,7 +576,21 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     }
     std::vector<Layer> layers{own.layers().front()};
     if (!defaults.missing()) layers.push_back(defaults.layers().front());
-    Scenario sc = parseScenario(c, Node(std::move(layers)), true);
+    Node merged(std::move(layers));
+    Scenario sc = parseScenario(c, merged, true);
+    for (const CostGate& cg : costGates) {
+      std::string name = "cost-" + cg.pass;
+      bool own = std::any_of(sc.gates.begin(), sc.gates.end(), [&](const GateSpec& g) { return g.name == name; });
+      if (own || detail::untimedPass(merged, sc, cg.pass)) continue;
+      GateSpec g;
+      g.where = {displayName, cg.path};
+      g.name = name;
+      g.metric = "pass_ms";
+      g.pass = cg.pass;
+      g.comparison = Comparison::Baseline;
+      g.threshold = cg.threshold;
+      sc.gates.push_back(std::move(g));
+    }
     if (!sc.name.empty() && !names.insert(sc.name).second) {
       r.error(own.child("name"), "scenario \"" + sc.name + "\" is defined twice in this suite");
     }

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace sb {
 namespace {
@@ -372,6 +373,44 @@ TEST(SuiteParser, DefaultsApplyAndMergeObjects) {
   EXPECT_EQ(sc.renderer.depthMode, DepthMode::Reconstructed);      // the scenario's own wins
 }
 
+TEST(SuiteParser, SuiteCostGatesReachEveryScenarioThatTimesThePass) {
+  Json doc = Json::parse(R"({"cost_gates": [{"pass": "shadows", "threshold": 0.15}, {"pass": "denoise", "threshold": 0.2}],
+                             "scenarios": []})");
+  Json plain = baseScenario();
+  Json denoised = baseScenario();
+  denoised["name"] = "denoised";
+  denoised["renderer"] = Json{{"denoiser", {{"enabled", true}}}};
+  Json own = baseScenario();
+  own["name"] = "own";
+  own["gates"].push_back(Json{{"name", "cost-shadows"}, {"metric", "pass_ms"}, {"pass", "shadows"}, {"comparison", "baseline"}, {"threshold", 0.5}});
+  doc["scenarios"] = Json::array({plain, denoised, own});
+  Suite s;
+  Diagnostics d = parseText(doc.dump(), &s);
+  ASSERT_TRUE(d.empty()) << d.str();
+  auto costGates = [](const Scenario& sc) {
+    std::map<std::string, double> out;
+    for (const GateSpec& g : sc.gates)
+      if (g.metric == "pass_ms") {
+        EXPECT_EQ(g.comparison, Comparison::Baseline);
+        out[g.name + ":" + g.pass] = g.threshold;
+      }
+    return out;
+  };
+  EXPECT_EQ(costGates(s.scenarios[0]), (std::map<std::string, double>{{"cost-shadows:shadows", 0.15}})) << "no denoise pass without the denoiser";
+  EXPECT_EQ(costGates(s.scenarios[1]), (std::map<std::string, double>{{"cost-shadows:shadows", 0.15}, {"cost-denoise:denoise", 0.2}}));
+  EXPECT_EQ(costGates(s.scenarios[2]), (std::map<std::string, double>{{"cost-shadows:shadows", 0.5}})) << "the scenario's own gate wins";
+  EXPECT_EQ(s.scenarios[0].gates.back().where.path, "cost_gates[0]");
+}
+
+TEST(SuiteParser, SuiteCostGatesOnPassesNoFrameTimesAreRefused) {
+  Diagnostics d = parseText(R"({"cost_gates": [{"pass": "composite", "threshold": 0.1}, {"pass": "nope", "threshold": 0.1}, {"pass": "shadows"}],
+                               "scenarios": [{"name": "a", "description": "a", "geometry": [{"procedural": "straight_edge_blocker"}],
+                                              "lights": [{"type": "directional", "direction": [0, -1, 0]}]}]})");
+  EXPECT_THAT(d.str(), HasSubstr("cost_gates[0].pass: no frame ever times pass \"composite\""));
+  EXPECT_THAT(d.str(), HasSubstr("cost_gates[1].pass: unknown pass \"nope\""));
+  EXPECT_THAT(d.str(), HasSubstr("cost_gates[2].threshold"));
+}
+
 TEST(SuiteParser, DefaultsErrorReportedOnceForManyScenarios) {
   Json doc = Json::parse(R"({"defaults": {"frames": 0}, "scenarios": []})");
   for (const char* name : {"a", "b", "c"}) {
@@ -429,6 +468,10 @@ void expectRoundTrip(const fs::path& file) {
   Suite again = parseSuiteText(doc.dump(2), suite.file, file.parent_path(), d2);
   ASSERT_TRUE(d2.empty()) << d2.str() << doc.dump(2);
   ASSERT_EQ(again.scenarios.size(), suite.scenarios.size());
+  // A suite-wide cost gate comes back as the scenario's own gate: the same gate, read from another place.
+  for (size_t i = 0; i < suite.scenarios.size(); ++i)
+    for (size_t g = 0; g < suite.scenarios[i].gates.size() && g < again.scenarios[i].gates.size(); ++g)
+      if (suite.scenarios[i].gates[g].where.path.rfind("cost_gates[", 0) == 0) again.scenarios[i].gates[g].where = suite.scenarios[i].gates[g].where;
   for (size_t i = 0; i < suite.scenarios.size(); ++i) {
     EXPECT_TRUE(again.scenarios[i] == suite.scenarios[i]) << suite.scenarios[i].name << "\n" << doc["scenarios"][i].dump(2);
     EXPECT_EQ(toJson(again.scenarios[i]), toJson(suite.scenarios[i]));

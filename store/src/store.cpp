@@ -185,13 +185,14 @@ std::optional<StoredRun> Store::run(const std::string& id) const {
   return runFrom(rows[0]);
 }
 
-std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, const std::string& excludeRun) const {
+std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, const std::string& excludeRun, bool baselinesOnly) const {
   std::vector<Row> rows = mDb->query(
       "SELECT s.id, r.id, r.commit_sha, r.started_at, s.status FROM scenarios s JOIN runs r ON r.id = s.run_id "
       "WHERE r.complete = 1 AND s.suite = $1 AND s.name = $2 AND (CAST($3 AS TEXT) = '' OR r.branch = $3) "
       "AND (CAST($4 AS TEXT) = '' OR r.device = $4) AND (CAST($5 AS TEXT) = '' OR r.cpu_model = $5) AND r.id <> $6 "
+      "AND ($8 = 0 OR s.status = 'pass' OR EXISTS (SELECT 1 FROM blessings b WHERE b.run_id = r.id AND b.suite = s.suite AND b.scenario = s.name)) "
       "ORDER BY r.started_at DESC, r.id DESC LIMIT $7",
-      {k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns)});
+      {k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns), int64_t{baselinesOnly ? 1 : 0}});
   std::vector<HistoryEntry> out(rows.size());
   std::map<int64_t, HistoryEntry*> byId;
   std::vector<Value> ids;

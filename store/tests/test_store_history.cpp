@@ -1,6 +1,7 @@
 // Which runs a history holds (the series key, complete runs only, the newest N, oldest first) and
 // what pruning takes away, on both backends.
 #include "database.h"
+#include "shadowbench/store/history_baseline.h"
 #include "shadowbench/store/store.h"
 #include "store_samples.h"
 #include "test_backends.h"
@@ -65,6 +66,36 @@ TEST_P(HistoryTest, AnIncompleteRunIsListedButNeverInAHistory) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].info.id, "killed");
   EXPECT_FALSE(runs[0].complete);
+}
+
+TEST_P(HistoryTest, AFailedScenarioIsNoBaselineUntilBlessed) {
+  night("n1", 1, 1.0);
+  RunInfo failed = sampleRun("n2", "2026-11-02T02:00:00Z");
+  store->beginRun(failed, "out/n2");
+  store->addScenario("n2", sampleScenario("jitter-flicker", 2.0, Status::Fail));
+  store->finishRun(failed);
+  night("n3", 3, 3.0);
+  EXPECT_EQ(shadowMedians(key, 10), (std::vector<double>{1, 2, 3})) << "the whole series";
+  auto baselines = [&] {
+    std::vector<double> out;
+    for (const HistoryEntry& e : store->history(key, 10, "", true)) out.push_back(e.passes.at("shadows").medianMs);
+    return out;
+  };
+  EXPECT_EQ(baselines(), (std::vector<double>{1, 3})) << "a regression is not a baseline";
+  store->recordBlessing({"smoke", "jitter-flicker", "n2", "ana", "the slower pass is the new normal", "0123abcd", "2026-11-04T00:00:00Z"});
+  EXPECT_EQ(baselines(), (std::vector<double>{1, 2, 3})) << "until someone blesses it";
+}
+
+TEST_P(HistoryTest, ABaselineFromHistoryTakesMediansSpreadsAndEachRunsLowerQuartile) {
+  for (int d = 1; d <= 4; ++d) night("n" + std::to_string(d), d, 2.0 * d);
+  BaselineScenario b = baselineFromHistory(store->history(key, 10), HistoryOptions{});
+  EXPECT_TRUE(b.fromHistory);
+  EXPECT_EQ(b.historyRuns, 4u);
+  // Each night's samples are (m - 0.5, m, m + 0.25): the lower quartile is m - 0.25.
+  EXPECT_EQ(b.passHistoryMs.at("shadows"), (std::vector<double>{1.75, 3.75, 5.75, 7.75}));
+  EXPECT_EQ(b.metrics.at("rmse/visibility/all/light0"), MetricValue::of(0.0123456789012345));
+  EXPECT_EQ(b.metricSpread.at("rmse/visibility/all/light0"), 0.001) << "identical values: the recorded spread";
+  EXPECT_FALSE(b.metrics.count("psnr/visibility/umbra/light0")) << "a metric null in every run has no baseline value";
 }
 
 TEST_P(HistoryTest, PruningKeepsTheNewestRunsAndTheRecentDays) {

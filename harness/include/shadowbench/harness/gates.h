@@ -3,6 +3,7 @@
 // metric is null or missing is inconclusive, never a pass. Baseline gates compare with the
 // baseline's value (quality) or samples (costs, statistics.h); without a baseline they are
 // inconclusive and say how to make one.
+#include "shadowbench/harness/history_gate.h"
 #include "shadowbench/harness/scenario_result.h"
 
 #include <optional>
@@ -14,7 +15,19 @@ struct BaselineScenario {
   std::map<std::string, PassStats> passes;
   // The spread of each quality metric over runs with several seed offsets (its noise).
   std::map<std::string, double> metricSpread;
+  // From a results store's history (--baseline-from-store): the comparable runs it held and each
+  // pass's lower-quartile frame time in each of them, oldest first. A cost gate with a history
+  // compares this run's lower quartile with those (history_gate.h); without one, its samples with
+  // `passes`' samples.
+  bool fromHistory = false;
+  size_t historyRuns = 0;
+  std::map<std::string, std::vector<double>> passHistoryMs;
+  HistoryOptions history;  // alpha already divided among the suite's cost gates
 };
+
+// The cost gates that compare with a baseline in these suites (each scenario's, not its controls'):
+// the number the suite's false-alarm rate is divided among.
+size_t costGateCount(const std::vector<Suite>& suites);
 
 std::vector<GateResult> evaluateGates(const Scenario& scenario, const std::vector<GateSpec>& gates, const MetricMap& metrics,
                                       const std::map<std::string, PassStats>& passes,

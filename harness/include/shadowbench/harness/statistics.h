@@ -24,6 +24,10 @@ TestResult mannWhitneyU(const std::vector<double>& a, const std::vector<double>&
 TestResult kolmogorovSmirnov(const std::vector<double>& a, const std::vector<double>& b);
 
 double median(std::vector<double> v);
+// The 25th percentile (linear interpolation between order statistics, as numpy's default). Frame
+// times on a shared machine are a fast mode plus slow outliers; the lower quartile follows the fast
+// mode and varies about a third as much from run to run as the median (docs/harness.md).
+double lowerQuartile(std::vector<double> v);
 
 // Skipped: nothing to compare with (a baseline gate before any baseline was blessed). It neither
 // passes nor fails the scenario, is not rerun (more frames cannot create a baseline), and shows as

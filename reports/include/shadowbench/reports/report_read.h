@@ -1,7 +1,7 @@
 #pragma once
-// Reading a run's report.json back (for `bless` and, later, ingest): the scenarios with their
-// status, metrics, spread and timing samples. A malformed file is an InputError naming the file and
-// the field; nothing is half-read.
+// Reading a run's report.json back (for `bless`, `merge` and, later, ingest): the run and every
+// scenario as report.json holds it, so writing what was read gives the same report. A malformed
+// file is an InputError naming the file and the field; nothing is half-read.
 #include "shadowbench/harness/scenario_result.h"
 #include "shadowbench/reports/report_json.h"
 

@@ -85,8 +85,10 @@ class Store {
   std::vector<StoredRun> runs(size_t limit = 100) const;  // newest first, complete or not
   std::optional<StoredRun> run(const std::string& id) const;
   // The scenario's values in the last `lastRuns` complete runs of its series, oldest first;
-  // `excludeRun` (this run) is left out.
-  std::vector<HistoryEntry> history(const SeriesKey& key, size_t lastRuns, const std::string& excludeRun = "") const;
+  // `excludeRun` (this run) is left out. With `baselinesOnly`, only runs in which the scenario
+  // passed or whose result of it was blessed: a regression is no baseline until someone accepts it.
+  std::vector<HistoryEntry> history(const SeriesKey& key, size_t lastRuns, const std::string& excludeRun = "",
+                                    bool baselinesOnly = false) const;
   // The statuses of the scenarios stored for a run, "suite/scenario" -> status.
   std::map<std::string, Status> scenarioStatuses(const std::string& runId) const;
 

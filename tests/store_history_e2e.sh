@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Cost gates from the store's history: eight runs of the smoke suite into one store with
+# --baseline-from-store; runs 6 to 8 with a real slowdown of the shadow pass (translucency-layers
+# traces each shadow ray nine times, renderer.debug.retrace 8). The history cost gate must fail on runs
+# 6 to 8 and on nothing else: runs 1 to 5 have too short a history (skipped; a gate needs 5 earlier
+# runs), and a run whose gate failed is no baseline, so runs 7 and 8 still compare with runs 1 to 5.
+# Usage: store_history_e2e.sh SHADOWBENCH ROOT WORK sqlite|postgres [URI_FILE]
+set -euo pipefail
+sb=$1 root=$2 work=$3 backend=$4
+rm -rf "$work" && mkdir -p "$work"
+export MESA_SHADER_CACHE_DIR=$work/mesa-cache
+if [[ $backend == sqlite ]]; then
+  uri=$work/results.sqlite
+else
+  base=$(cat "$5")
+  db=history_$$_$RANDOM
+  psql "$base" -qAtc "CREATE DATABASE $db"
+  uri=${base%/*}/$db
+fi
+# The same suite (same name, so the same series) healthy and slowed; 32 frames so that each run's
+# lower-quartile frame time is steady (docs/harness.md, "Cost gates from history").
+python3 - "$root/suites/smoke.json" "$work" <<'PY'
+import json, sys
+suite = json.load(open(sys.argv[1]))
+for s in suite["scenarios"]:
+    if s["name"] == "translucency-layers":
+        s["frames"] = 32
+json.dump(suite, open(sys.argv[2] + "/healthy.json", "w"))
+for s in suite["scenarios"]:
+    if s["name"] == "translucency-layers":
+        s.setdefault("renderer", {}).setdefault("debug", {})["retrace"] = 8
+json.dump(suite, open(sys.argv[2] + "/slow.json", "w"))
+PY
+# The smoke suite's scenes are procedural: its copies need no assets beside them.
+for i in 1 2 3 4 5 6 7 8; do
+  suite=$work/healthy.json
+  [[ $i -ge 6 ]] && suite=$work/slow.json
+  set +e
+  "$sb" run "$suite" --out "$work/run$i" --cache "$work/reference-cache" --store "$uri" --baseline-from-store --branch e2e >"$work/run$i.log" 2>&1
+  code=$?
+  set -e
+  echo "run $i: exit $code"
+  grep -E '^(pass|fail|inconclusive|error) |gate shadow-cost' "$work/run$i.log" || true
+done
+python3 - "$work" <<'PY'
+import json, sys
+work = sys.argv[1]
+for i in range(1, 9):
+    report = json.load(open(f"{work}/run{i}/report.json"))
+    s = next(s for s in report["scenarios"] if s["name"] == "translucency-layers")
+    gate = next(g for g in s["gates"] if g["name"] == "shadow-cost")
+    want = "fail" if i >= 6 else "skipped"
+    assert gate["status"] == want, (i, gate)
+    # Nothing else fails: every other gate of every scenario passes in every run, and the healthy
+    # runs' controls fail as they should.
+    for sc in report["scenarios"]:
+        for g in sc["gates"]:
+            if (sc["name"], g["name"]) != ("translucency-layers", "shadow-cost"):
+                assert g["status"] in ("pass", "skipped"), (i, sc["name"], g)
+        if i <= 5:
+            assert all(c["verdict"] == "fails as expected" for c in sc["controls"]), (i, sc["name"], sc["controls"])
+    print(f"run {i}: shadow-cost {gate['status']}: {gate['reason']}")
+PY
+echo "store history e2e ($backend): ok"
