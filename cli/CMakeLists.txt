@@ -13,6 +13,7 @@ add_executable(shadowbench
   engine_factory.cpp
   run_identity.cpp
   store_command.cpp
+  store_options.cpp
   merge_command.cpp
 )
 target_include_directories(shadowbench PRIVATE .)

@@ -1,7 +1,7 @@
 // `shadowbench bless RUN_DIR`: makes a run's results the baseline, recording who, why and the commit.
 // By default only scenarios that failed or have no baseline yet; --all for every measured one.
 #include "commands.h"
-#include "run_identity.h"
+#include "store_options.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
@@ -48,14 +48,7 @@ int runBless(const BlessOptions& o) {
   // The store hears of each blessing too, so its history says why a baseline moved; opened first, so
   // a store that cannot be written stops the blessing before any file changes.
   std::unique_ptr<store::Store> resultStore;
-  if (std::string uri = storeUri(o.store); !uri.empty()) {
-    try {
-      resultStore = store::Store::open(uri);
-    } catch (const std::exception& e) {
-      std::cerr << "error: --store: " << e.what() << "\n";
-      return kExitStoreError;
-    }
-  }
+  if (!openNamedStore(o.store, resultStore)) return kExitStoreError;
   size_t blessed = 0, skipped = 0;
   for (const ScenarioResult& s : report.scenarios) {
     if (fnmatch(o.glob.c_str(), s.name.c_str(), 0) != 0) continue;

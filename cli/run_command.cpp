@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "engine_factory.h"
 #include "run_identity.h"
+#include "store_options.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
@@ -102,14 +103,7 @@ int runRun(const RunCommandOptions& o) {
   // The store first: a store that cannot be opened (or is newer than this build) stops the run
   // before any work, with nothing written to it.
   std::unique_ptr<store::Store> resultStore;
-  if (std::string uri = storeUri(o.store); !uri.empty()) {
-    try {
-      resultStore = store::Store::open(uri);
-    } catch (const std::exception& e) {
-      std::cerr << "error: --store: " << e.what() << "\n";
-      return kExitStoreError;
-    }
-  }
+  if (!openNamedStore(o.store, resultStore)) return kExitStoreError;
 
   std::optional<Engines> engines = makeEngines(o.engines);
   if (!engines) return kExitScenarioError;

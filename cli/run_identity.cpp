@@ -100,6 +100,4 @@ RunInfo runIdentity(const std::vector<std::string>& suiteFiles, const IdentityOp
   return r;
 }
 
-std::string storeUri(const std::string& flag) { return !flag.empty() ? flag : env("SHADOWBENCH_STORE"); }
-
 }  // namespace sb::cli

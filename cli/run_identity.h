@@ -21,7 +21,4 @@ std::string commandOutput(const char* cmd);  // a shell command's stdout, traili
 std::string cpuModel();                      // /proc/cpuinfo's first "model name"
 std::string hostName();
 
-// --store, else SHADOWBENCH_STORE; empty when neither names a store.
-std::string storeUri(const std::string& flag);
-
 }  // namespace sb::cli

@@ -1,6 +1,7 @@
 // `shadowbench store runs|prune|import`: look after a results store (docs/store.md).
 #include "commands.h"
 #include "run_identity.h"
+#include "store_options.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"

@@ -1,0 +1,26 @@
+#include "store_options.h"
+
+#include <cstdlib>
+#include <iostream>
+
+namespace sb::cli {
+
+std::string storeUri(const std::string& flag) {
+  if (!flag.empty()) return flag;
+  const char* v = std::getenv("SHADOWBENCH_STORE");
+  return v ? v : "";
+}
+
+bool openNamedStore(const std::string& flag, std::unique_ptr<store::Store>& out) {
+  std::string uri = storeUri(flag);
+  if (uri.empty()) return true;
+  try {
+    out = store::Store::open(uri);
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "error: --store: " << e.what() << "\n";
+    return false;
+  }
+}
+
+}  // namespace sb::cli
