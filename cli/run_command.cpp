@@ -132,7 +132,12 @@ int runRun(const RunCommandOptions& o) {
   BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
     if (o.baselineFromStore) {
       store::SeriesKey key{suite, scenario, ro.run.branch, ro.run.device.name, ro.run.cpuModel};
-      return store::baselineFromHistory(resultStore->history(key, o.baselineRuns, ro.run.id, true), history);
+      std::vector<std::string> keys;
+      for (const Suite& s : suites)
+        if (s.name == suite)
+          for (const Scenario& sc : s.scenarios)
+            if (sc.name == scenario) keys = baselineMetricKeys(sc);
+      return store::baselineFromHistory(resultStore->history(key, o.baselineRuns, ro.run.id, true, &keys), history);
     }
     if (auto b = storedBaseline(suite, scenario)) return b->data;
     return std::nullopt;

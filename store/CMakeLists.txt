@@ -19,3 +19,4 @@ target_link_libraries(shadowbench_store PUBLIC shadowbench::harness PRIVATE PkgC
 target_compile_definitions(shadowbench_store PRIVATE SHADOWBENCH_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(tests)
+add_subdirectory(bench)

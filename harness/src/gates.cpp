@@ -99,6 +99,18 @@ GateResult baselineGate(const GateSpec& g, const std::string& key, const MetricV
   return r;
 }
 
+// The metric keys a gate reads: one for a cost, one per light it covers otherwise.
+std::vector<std::string> gateKeys(const Scenario& s, const GateSpec& g, const MetricInfo* info) {
+  std::vector<std::string> keys;
+  if (info && info->kind != MetricKind::Image && info->kind != MetricKind::Temporal) {
+    keys.push_back(costKey(g.metric, g.pass));
+  } else {
+    for (uint32_t l = 0; l < s.lights.size(); ++l)
+      if (g.light < 0 || static_cast<uint32_t>(g.light) == l) keys.push_back(metricKey(g.metric, g.buffer, g.region, l));
+  }
+  return keys;
+}
+
 int severity(Verdict v) { return v == Verdict::Fail ? 3 : v == Verdict::Inconclusive ? 2 : v == Verdict::Pass ? 1 : 0; }
 
 }  // namespace
@@ -109,13 +121,7 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
   std::vector<GateResult> out;
   for (const GateSpec& g : gates) {
     const MetricInfo* info = findMetric(g.metric);
-    std::vector<std::string> keys;
-    if (info && info->kind != MetricKind::Image && info->kind != MetricKind::Temporal) {
-      keys.push_back(costKey(g.metric, g.pass));
-    } else {
-      for (uint32_t l = 0; l < s.lights.size(); ++l)
-        if (g.light < 0 || static_cast<uint32_t>(g.light) == l) keys.push_back(metricKey(g.metric, g.buffer, g.region, l));
-    }
+    std::vector<std::string> keys = gateKeys(s, g, info);
     // A gate over every light holds for each: its result is the worst light's.
     GateResult worst;
     bool first = true;
@@ -128,6 +134,16 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
     }
     if (first) worst = {g.name, g.metric, std::string(toString(g.comparison)), g.threshold, MetricValue::none("no light"), Verdict::Inconclusive, "the scenario has no light this gate reads"};
     out.push_back(std::move(worst));
+  }
+  return out;
+}
+
+std::vector<std::string> baselineMetricKeys(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const GateSpec& g : s.gates) {
+    const MetricInfo* info = findMetric(g.metric);
+    if (g.comparison != Comparison::Baseline || (info && info->needsPass)) continue;
+    for (std::string& k : gateKeys(s, g, info)) out.push_back(std::move(k));
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 
 #include <cctype>
+#include <unordered_map>
 
 namespace sb::store {
 
@@ -48,19 +49,25 @@ class SqliteDatabase : public Database {
     // synchronisation is durable in WAL mode except for the last transactions before a power loss.
     script("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
   }
-  ~SqliteDatabase() override { sqlite3_close_v2(mDb); }
+  ~SqliteDatabase() override {
+    for (auto& [sql, st] : mStatements) sqlite3_finalize(st);
+    sqlite3_close_v2(mDb);
+  }
 
   Dialect dialect() const override { return Dialect::Sqlite; }
   std::string where() const override { return mPath; }
 
   std::vector<Row> query(const std::string& sql, const std::vector<Value>& params) override {
-    sqlite3_stmt* st = nullptr;
-    const std::string text = numbered(sql);
-    if (sqlite3_prepare_v2(mDb, text.c_str(), static_cast<int>(text.size()), &st, nullptr) != SQLITE_OK) fail(sql);
-    struct Finalize {
+    sqlite3_stmt* st = prepared(sql);
+    // Reset when done, however it ends, so the cached statement is ready for the next call and holds
+    // no read lock meanwhile.
+    struct Reset {
       sqlite3_stmt* s;
-      ~Finalize() { sqlite3_finalize(s); }
-    } finalize{st};
+      ~Reset() {
+        sqlite3_reset(s);
+        sqlite3_clear_bindings(s);
+      }
+    } reset{st};
     for (size_t i = 0; i < params.size(); ++i) bind(st, static_cast<int>(i + 1), params[i], sql);
     std::vector<Row> rows;
     for (;;) {
@@ -90,6 +97,21 @@ class SqliteDatabase : public Database {
   void rollback() override { script("ROLLBACK"); }
 
  private:
+  // A scenario's hundreds of inserts repeat a handful of statements: each is compiled once per
+  // connection. The cache is bounded, as a history builds a statement for its number of runs.
+  sqlite3_stmt* prepared(const std::string& sql) {
+    if (auto it = mStatements.find(sql); it != mStatements.end()) return it->second;
+    sqlite3_stmt* st = nullptr;
+    const std::string text = numbered(sql);
+    if (sqlite3_prepare_v2(mDb, text.c_str(), static_cast<int>(text.size()), &st, nullptr) != SQLITE_OK) fail(sql);
+    if (mStatements.size() >= kMaxCachedStatements) {
+      for (auto& [s, old] : mStatements) sqlite3_finalize(old);
+      mStatements.clear();
+    }
+    mStatements.emplace(sql, st);
+    return st;
+  }
+
   [[noreturn]] void fail(const std::string& sql) const {
     throw DatabaseError(mPath + ": " + sqlite3_errmsg(mDb) + " in: " + excerpt(sql));
   }
@@ -130,8 +152,10 @@ class SqliteDatabase : public Database {
     }
   }
 
+  static constexpr size_t kMaxCachedStatements = 64;
   std::string mPath;
   sqlite3* mDb = nullptr;
+  std::unordered_map<std::string, sqlite3_stmt*> mStatements;
 };
 
 }  // namespace

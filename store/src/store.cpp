@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -20,12 +21,23 @@ Value real(const std::optional<double>& v) { return v ? Value(*v) : Value(std::m
 
 std::string samplesText(const std::vector<double>& samples) { return Json(samples).dump(); }
 
+// The samples are a JSON array of numbers as samplesText wrote them; a history of 1,000 runs reads
+// thousands, and from_chars reads them several times faster than a general JSON parser.
 std::vector<double> samplesFrom(const std::string& s) {
   std::vector<double> out;
-  Json j = Json::parse(s, nullptr, false);
-  if (j.is_array())
-    for (const Json& x : j)
-      if (x.is_number()) out.push_back(x.get<double>());
+  const char* p = s.data();
+  const char* end = p + s.size();
+  while (p < end) {
+    if (*p == '[' || *p == ']' || *p == ',' || *p == ' ') {
+      ++p;
+      continue;
+    }
+    double v = 0.0;
+    auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc()) break;
+    out.push_back(v);
+    p = next;
+  }
   return out;
 }
 
@@ -185,17 +197,19 @@ std::optional<StoredRun> Store::run(const std::string& id) const {
   return runFrom(rows[0]);
 }
 
-std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, const std::string& excludeRun, bool baselinesOnly) const {
-  std::vector<Row> rows = mDb->query(
-      "SELECT s.id, r.id, r.commit_sha, r.started_at, s.status FROM scenarios s JOIN runs r ON r.id = s.run_id "
+std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, const std::string& excludeRun, bool baselinesOnly,
+                                         const std::vector<std::string>* metrics) const {
+  const std::string picked =
+      "SELECT s.id AS sid, r.id AS rid, r.commit_sha, r.started_at, s.status FROM scenarios s JOIN runs r ON r.id = s.run_id "
       "WHERE r.complete = 1 AND s.suite = $1 AND s.name = $2 AND (CAST($3 AS TEXT) = '' OR r.branch = $3) "
       "AND (CAST($4 AS TEXT) = '' OR r.device = $4) AND (CAST($5 AS TEXT) = '' OR r.cpu_model = $5) AND r.id <> $6 "
       "AND ($8 = 0 OR s.status = 'pass' OR EXISTS (SELECT 1 FROM blessings b WHERE b.run_id = r.id AND b.suite = s.suite AND b.scenario = s.name)) "
-      "ORDER BY r.started_at DESC, r.id DESC LIMIT $7",
-      {k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns), int64_t{baselinesOnly ? 1 : 0}});
+      "ORDER BY r.started_at DESC, r.id DESC LIMIT $7";
+  std::vector<Value> params{k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns),
+                            int64_t{baselinesOnly ? 1 : 0}};
+  std::vector<Row> rows = mDb->query(picked, params);
   std::vector<HistoryEntry> out(rows.size());
   std::map<int64_t, HistoryEntry*> byId;
-  std::vector<Value> ids;
   for (size_t i = 0; i < rows.size(); ++i) {
     HistoryEntry& e = out[rows.size() - 1 - i];  // oldest first
     e.runId = rows[i].text(1);
@@ -203,18 +217,40 @@ std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, co
     e.start = rows[i].text(3);
     e.status = parseStatus(rows[i].text(4)).value_or(Status::Error);
     byId[rows[i].integer(0)] = &e;
-    ids.emplace_back(std::in_place_type<int64_t>, rows[i].integer(0));
   }
-  if (ids.empty()) return out;
-  const std::string in = " IN (" + placeholders(1, ids.size()) + ")";
-  for (const Row& m : mDb->query("SELECT scenario_id, metric, value, note, spread FROM metrics WHERE scenario_id" + in, ids)) {
-    HistoryEntry& e = *byId.at(m.integer(0));
+  if (rows.empty()) return out;
+  // A run another shard completes between these reads may join the pick: its rows are left out.
+  auto entry = [&](int64_t id) -> HistoryEntry* {
+    auto it = byId.find(id);
+    return it == byId.end() ? nullptr : it->second;
+  };
+  // The picked scenarios' rows: by their ids on SQLite, where the pick costs more than a long IN
+  // list; by the pick itself again on PostgreSQL, which plans a list of a thousand ids slowly
+  // (store_bench: 120 ms against 46 ms for 1,000 runs).
+  std::vector<Value> scopeParams;
+  std::string scope;
+  if (mDb->dialect() == Dialect::Postgres) {
+    scope = " IN (SELECT sid FROM (" + picked + ") AS picked)";
+    scopeParams = params;
+  } else {
+    for (const auto& [id, e] : byId) scopeParams.emplace_back(std::in_place_type<int64_t>, id);
+    scope = " IN (" + placeholders(1, scopeParams.size()) + ")";
+  }
+  std::string metricSql = "SELECT scenario_id, metric, value, note, spread FROM metrics WHERE scenario_id" + scope;
+  std::vector<Value> metricParams = scopeParams;
+  if (metrics) {
+    metricSql += metrics->empty() ? " AND 1 = 0" : " AND metric IN (" + placeholders(scopeParams.size() + 1, metrics->size()) + ")";
+    for (const std::string& m : *metrics) metricParams.emplace_back(m);
+  }
+  for (const Row& m : mDb->query(metricSql, metricParams)) {
+    HistoryEntry* e = entry(m.integer(0));
+    if (!e) continue;
     std::optional<double> v = m.optionalReal(2);
-    e.metrics[m.text(1)] = v ? MetricValue::of(*v) : MetricValue::none(m.text(3));
-    if (std::optional<double> s = m.optionalReal(4)) e.metricSpread[m.text(1)] = *s;
+    e->metrics[m.text(1)] = v ? MetricValue::of(*v) : MetricValue::none(m.text(3));
+    if (std::optional<double> s = m.optionalReal(4)) e->metricSpread[m.text(1)] = *s;
   }
-  for (const Row& p : mDb->query("SELECT scenario_id, pass_name, median_ms, samples_ms FROM passes WHERE scenario_id" + in, ids))
-    byId.at(p.integer(0))->passes[p.text(1)] = PassStats{p.real(2), samplesFrom(p.text(3))};
+  for (const Row& p : mDb->query("SELECT scenario_id, pass_name, median_ms, samples_ms FROM passes WHERE scenario_id" + scope, scopeParams))
+    if (HistoryEntry* e = entry(p.integer(0))) e->passes[p.text(1)] = PassStats{p.real(2), samplesFrom(p.text(3))};
   return out;
 }
 

@@ -29,6 +29,10 @@ struct BaselineScenario {
 // the number the suite's false-alarm rate is divided among.
 size_t costGateCount(const std::vector<Suite>& suites);
 
+// The quality metric keys the scenario's baseline gates read (what a baseline from history must
+// hold); cost gates read pass timings instead.
+std::vector<std::string> baselineMetricKeys(const Scenario& s);
+
 std::vector<GateResult> evaluateGates(const Scenario& scenario, const std::vector<GateSpec>& gates, const MetricMap& metrics,
                                       const std::map<std::string, PassStats>& passes,
                                       const std::optional<BaselineScenario>& baseline);

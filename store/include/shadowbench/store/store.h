@@ -87,8 +87,10 @@ class Store {
   // The scenario's values in the last `lastRuns` complete runs of its series, oldest first;
   // `excludeRun` (this run) is left out. With `baselinesOnly`, only runs in which the scenario
   // passed or whose result of it was blessed: a regression is no baseline until someone accepts it.
+  // With `metrics`, only those metric keys are read (a gate's baseline needs a few of a scenario's
+  // hundred and more; reading them all from 1,000 runs takes a second); null reads every metric.
   std::vector<HistoryEntry> history(const SeriesKey& key, size_t lastRuns, const std::string& excludeRun = "",
-                                    bool baselinesOnly = false) const;
+                                    bool baselinesOnly = false, const std::vector<std::string>* metrics = nullptr) const;
   // The statuses of the scenarios stored for a run, "suite/scenario" -> status.
   std::map<std::string, Status> scenarioStatuses(const std::string& runId) const;
 

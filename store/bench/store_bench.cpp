@@ -1,0 +1,158 @@
+// The store's costs at nightly scale: recording a nightly run (17 scenarios of 144 metrics, their
+// gates, controls, timings and counters, each scenario in its own transaction), reading one
+// scenario's history out of a store of 1,000 runs, and the size of a SQLite store holding a year of
+// nightly runs. Scenarios are generated with the shape real ones have (reports/tests' smoke report).
+#include "shadowbench/store/history_baseline.h"
+#include "shadowbench/store/store.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace sb;
+
+constexpr int kScenarios = 17;  // nightly.json
+constexpr int kMetrics = 144;   // per scenario, as the smoke suite's report holds
+
+ScenarioResult scenario(int i, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  ScenarioResult r;
+  r.suite = "nightly";
+  r.name = "scenario-" + std::to_string(i);
+  r.suiteFile = "suites/nightly.json";
+  r.status = Status::Pass;
+  r.seconds = 30.0 * u(rng);
+  for (int m = 0; m < kMetrics; ++m) {
+    std::string key = "metric" + std::to_string(m) + "/visibility/all/light0";
+    r.metrics[key] = m % 20 == 0 ? MetricValue::none("the region holds fewer than 64 pixels") : MetricValue::of(u(rng));
+    if (m % 4 == 0) r.metricSpread[key] = 0.01 * u(rng);
+  }
+  for (const char* pass : {"blas", "tlas", "gbuffer", "gbuffer_unjittered", "shadows"}) {
+    PassStats p;
+    for (int f = 0; f < 16; ++f) p.samplesMs.push_back(1.0 + u(rng));
+    p.medianMs = p.samplesMs[8];
+    r.passes[pass] = p;
+  }
+  for (int c = 0; c < 9; ++c) r.counters["counter" + std::to_string(c)] = 1000.0 * u(rng);
+  r.gates = {{"quality", "rmse/visibility/penumbra/light0", "<=", 0.3, MetricValue::of(u(rng)), Verdict::Pass, "within"},
+             {"cost-shadows", "pass_ms/shadows", "baseline", 0.1, MetricValue::of(2.0), Verdict::Pass, "within"}};
+  ControlResult control;
+  control.name = "known-bad";
+  control.verdict = ControlVerdict::FailsAsExpected;
+  control.gates = {r.gates[0]};
+  control.gates[0].verdict = Verdict::Fail;
+  r.controls = {control};
+  return r;
+}
+
+RunInfo run(int night) {
+  RunInfo r;
+  char start[32];
+  std::time_t t = 1798761600 + static_cast<std::time_t>(night) * 86400;  // 2027-01-01 onwards
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(start, sizeof start, "%Y-%m-%dT02:00:00Z", &tm);
+  r.id = "night-" + std::to_string(night);
+  r.group = r.id;
+  r.suites = {"suites/nightly.json"};
+  r.start = start;
+  r.end = start;
+  r.commit = "0123abcd";
+  r.branch = "main";
+  r.host = "ci-runner-1";
+  r.cpuModel = "AMD EPYC 7B13";
+  r.device = {"llvmpipe (LLVM 15.0.6, 256 bits)", "llvmpipe", "25.0.7", "25.0.7"};
+  r.exitCode = 0;
+  return r;
+}
+
+// A fresh store: a new SQLite file, or the PostgreSQL database SHADOWBENCH_BENCH_STORE names
+// (emptied by the caller; the benchmark only adds runs with new ids).
+struct BenchStore {
+  fs::path dir;
+  std::string uri;
+  explicit BenchStore(const std::string& tag) {
+    if (const char* pg = std::getenv("SHADOWBENCH_BENCH_STORE")) {
+      uri = pg;
+      return;
+    }
+    dir = fs::temp_directory_path() / ("sb-store-bench-" + tag + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    uri = (dir / "results.sqlite").string();
+  }
+  ~BenchStore() {
+    if (!dir.empty()) fs::remove_all(dir);
+  }
+};
+
+void fill(store::Store& s, int firstNight, int nights, int scenarios) {
+  std::mt19937 rng(static_cast<uint32_t>(firstNight));
+  for (int n = firstNight; n < firstNight + nights; ++n) {
+    RunInfo r = run(n);
+    s.beginRun(r, "out/" + r.id);
+    for (int i = 0; i < scenarios; ++i) s.addScenario(r.id, scenario(i, rng));
+    s.finishRun(r);
+  }
+}
+
+void BM_RecordNightlyRun(benchmark::State& state) {
+  BenchStore b("record");
+  auto s = store::Store::open(b.uri);
+  static int night = 100000;  // the benchmark calls this more than once; PostgreSQL keeps every run
+  for (auto _ : state) fill(*s, night++, 1, kScenarios);
+  state.counters["scenarios/s"] = benchmark::Counter(static_cast<double>(state.iterations() * kScenarios), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RecordNightlyRun)->Unit(benchmark::kMillisecond);
+
+// One scenario's history in a store of 1,000 nightly runs: the last N runs a gate reads, and all.
+void BM_ReadHistory(benchmark::State& state) {
+  static BenchStore b("history");
+  static std::unique_ptr<store::Store> s = [] {
+    auto st = store::Store::open(b.uri);
+    fill(*st, 200000, 1000, 3);
+    return st;
+  }();
+  store::SeriesKey key{"nightly", "scenario-1", "main", "llvmpipe (LLVM 15.0.6, 256 bits)", "AMD EPYC 7B13"};
+  size_t n = static_cast<size_t>(state.range(0));
+  // What a run's baseline lookup reads: the metrics its baseline gates name (two here), all passes.
+  const std::vector<std::string> gated{"metric3/visibility/all/light0", "metric7/visibility/all/light0"};
+  for (auto _ : state) {
+    auto h = s->history(key, n, "", true, state.range(1) ? nullptr : &gated);
+    BaselineScenario base = store::baselineFromHistory(h, HistoryOptions{});
+    benchmark::DoNotOptimize(base);
+    if (h.size() != n) state.SkipWithError("the history is short");
+  }
+}
+// range(1) = 1: every metric of every run, as a history without a filter reads them.
+BENCHMARK(BM_ReadHistory)->Args({20, 0})->Args({1000, 0})->Args({20, 1})->Args({1000, 1})->Unit(benchmark::kMillisecond);
+
+// A year of nightly runs (365 runs of 17 scenarios) in SQLite: the file's size, per run and in all.
+void BM_YearOfNightlyRuns(benchmark::State& state) {
+  if (std::getenv("SHADOWBENCH_BENCH_STORE")) {
+    state.SkipWithError("measures a SQLite file's size");
+    return;
+  }
+  for (auto _ : state) {
+    BenchStore b("year");
+    {
+      auto s = store::Store::open(b.uri);
+      fill(*s, 300000, 365, kScenarios);
+    }
+    double bytes = 0.0;
+    for (const auto& f : fs::directory_iterator(b.dir)) bytes += static_cast<double>(fs::file_size(f.path()));
+    state.counters["MiB"] = bytes / (1024.0 * 1024.0);
+    state.counters["KiB/run"] = bytes / 1024.0 / 365.0;
+  }
+}
+BENCHMARK(BM_YearOfNightlyRuns)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
