@@ -114,6 +114,26 @@ std::optional<Unmeasured> motionNeeded(const Scenario& sc, const std::string& na
   return std::nullopt;
 }
 
+// Why the renderer, set up this way, never times `pass` (none when it does).
+std::optional<std::string> untimedBy(const Node& renderer, const RendererSettings& rs, std::string_view pass) {
+  const std::optional<Pass> p = findPass(pass);
+  if (!p) return std::nullopt;
+  if (std::string_view why = untimedReason(*p); !why.empty()) return std::string(why);
+  if (*p == Pass::GbufferUnjittered && rs.depthMode != DepthMode::Unjittered)
+    return std::string("the non-jittered G-buffer pass runs only with renderer.depth_mode \"unjittered\"");
+  if (*p == Pass::Denoise && !rs.denoiser.enabled)
+    return "the denoise pass runs only with the denoiser, and " +
+           switchState(renderer.child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
+  return std::nullopt;
+}
+
+// A debug delay on a pass this scenario never runs would add its time to nothing.
+void refuseDelays(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
+  Node delay = n.child("debug").child("delay_ms");
+  for (const auto& [pass, ms] : rs.debug.delayMs)
+    if (auto why = untimedBy(n, rs, pass)) refuse(delay.child(pass), "a delay on pass \"" + pass + "\" would time a pass no frame has: " + *why);
+}
+
 }  // namespace
 
 void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettings& rs, const std::string& top) {
@@ -122,6 +142,7 @@ void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettin
   const Refuse refuse{r, top};
   refuseAdaptive(refuse, n, rs);
   refuseDenoiser(refuse, n, rs.denoiser);
+  refuseDelays(refuse, n, rs);
 }
 
 std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, BufferName b) {
@@ -140,15 +161,7 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
 }
 
 std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::string_view pass) {
-  const std::optional<Pass> p = findPass(pass);
-  if (!p) return std::nullopt;
-  if (std::string_view why = untimedReason(*p); !why.empty()) return std::string(why);
-  if (*p == Pass::GbufferUnjittered && sc.renderer.depthMode != DepthMode::Unjittered)
-    return std::string("the non-jittered G-buffer pass runs only with renderer.depth_mode \"unjittered\"");
-  if (*p == Pass::Denoise && !sc.renderer.denoiser.enabled)
-    return "the denoise pass runs only with the denoiser, and " +
-           switchState(s.child("renderer").child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
-  return std::nullopt;
+  return untimedBy(s.child("renderer"), sc.renderer, pass);
 }
 
 std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light) {
