@@ -82,6 +82,42 @@ class ConsoleAndReport : public ResultSink {
   StoredLookup mBaselines;
 };
 
+// A scenario's blessed baseline: --baseline, else baselines/ beside its suite.
+std::optional<StoredBaseline> folderBaseline(const std::vector<Suite>& suites, const std::string& baselineDir, const std::string& suite,
+                                             const std::string& scenario) {
+  for (const Suite& s : suites) {
+    if (s.name != suite) continue;
+    std::filesystem::path dir = baselineDir.empty() ? defaultBaselineDir(s.file) : std::filesystem::path(baselineDir);
+    if (auto b = loadBaseline(dir, suite, scenario)) return b;
+  }
+  return std::nullopt;
+}
+
+// A scenario's baseline from the store: its history on this branch, device and CPU model, reading
+// only the metrics its baseline gates name.
+BaselineScenario historyBaseline(const store::Store& s, const std::vector<Suite>& suites, const RunInfo& run, size_t runs,
+                                 const HistoryOptions& history, const std::string& suite, const std::string& scenario) {
+  store::SeriesKey key{suite, scenario, run.branch, run.device.name, run.cpuModel};
+  std::vector<std::string> keys;
+  for (const Suite& su : suites)
+    if (su.name == suite)
+      for (const Scenario& sc : su.scenarios)
+        if (sc.name == scenario) keys = baselineMetricKeys(sc);
+  return store::baselineFromHistory(s.history(key, runs, run.id, true, &keys), history);
+}
+
+// What the store could not take, and the exit code that follows: a failed gate stays the headline;
+// otherwise the lost history is.
+int storeOutcome(const store::StoreSink& sink, const store::Store& s, const RunInfo& run, int exitCode) {
+  for (const std::string& e : sink.errors()) std::cerr << "error: --store: " << e << "\n";
+  if (sink.errors().empty()) {
+    std::cout << "stored: run " << run.id << " in " << s.where() << "\n";
+    return exitCode;
+  }
+  std::cerr << "error: --store: the run stays incomplete in " << s.where() << " (the report files hold every result)\n";
+  return exitCode == kExitGateFailed ? kExitGateFailed : kExitStoreError;
+}
+
 int runRun(const RunCommandOptions& o) {
   RunOptions ro;
   ro.scenarioGlob = o.glob;
@@ -112,33 +148,17 @@ int runRun(const RunCommandOptions& o) {
   ro.run = runIdentity(o.suites, o.identity);
   ro.run.device = renderer->device();
   ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
-  auto storedBaseline = [&](const std::string& suite, const std::string& scenario) -> std::optional<StoredBaseline> {
-    for (const Suite& s : suites) {
-      if (s.name != suite) continue;
-      std::filesystem::path dir = o.baseline.empty() ? defaultBaselineDir(s.file) : std::filesystem::path(o.baseline);
-      if (auto b = loadBaseline(dir, suite, scenario)) return b;
-    }
-    return std::nullopt;
-  };
+  auto storedBaseline = [&](const std::string& suite, const std::string& scenario) { return folderBaseline(suites, o.baseline, suite, scenario); };
   ConsoleAndReport console(report, storedBaseline);
   std::optional<store::StoreSink> storeSink;
   std::vector<ResultSink*> sinks{&console};
   if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string()));
   SinkList sink(sinks);
-  // From the store, the history of this scenario on this branch, device and CPU model; the suite's
-  // cost gates share its family-wise significance level (history_gate.h).
+  // The suite's cost gates share its family-wise significance level (history_gate.h).
   HistoryOptions history;
   history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
   BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
-    if (o.baselineFromStore) {
-      store::SeriesKey key{suite, scenario, ro.run.branch, ro.run.device.name, ro.run.cpuModel};
-      std::vector<std::string> keys;
-      for (const Suite& s : suites)
-        if (s.name == suite)
-          for (const Scenario& sc : s.scenarios)
-            if (sc.name == scenario) keys = baselineMetricKeys(sc);
-      return store::baselineFromHistory(resultStore->history(key, o.baselineRuns, ro.run.id, true, &keys), history);
-    }
+    if (o.baselineFromStore) return historyBaseline(*resultStore, suites, ro.run, o.baselineRuns, history, suite, scenario);
     if (auto b = storedBaseline(suite, scenario)) return b->data;
     return std::nullopt;
   };
@@ -150,16 +170,7 @@ int runRun(const RunCommandOptions& o) {
     return kExitStoreError;
   }
   std::cout << "report: " << (out / "report.html").string() << " (also report.json, junit.xml, benchmark.json in " << out.string() << ")\n";
-  if (storeSink) {
-    for (const std::string& e : storeSink->errors()) std::cerr << "error: --store: " << e << "\n";
-    if (!storeSink->errors().empty()) {
-      std::cerr << "error: --store: the run stays incomplete in " << resultStore->where() << " (the report files hold every result)\n";
-      // A failed gate stays the headline; otherwise the lost history is.
-      return summary.exitCode == kExitGateFailed ? kExitGateFailed : kExitStoreError;
-    }
-    std::cout << "stored: run " << ro.run.id << " in " << resultStore->where() << "\n";
-  }
-  return summary.exitCode;
+  return storeSink ? storeOutcome(*storeSink, *resultStore, ro.run, summary.exitCode) : summary.exitCode;
 }
 
 }  // namespace
