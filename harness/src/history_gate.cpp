@@ -89,11 +89,8 @@ HistoryComparison compareWithHistory(const std::vector<double>& history, double 
   std::vector<double> logs;
   for (double h : history) logs.push_back(std::log(std::max(h, 1e-9)));
   const double n = static_cast<double>(logs.size());
-  double mean = 0.0;
-  for (double l : logs) mean += l / n;
-  double ss = 0.0;
-  for (double l : logs) ss += (l - mean) * (l - mean);
-  const double sd = std::sqrt(ss / (n - 1.0));
+  const double mean = sampleMean(logs);
+  const double sd = sampleStdDev(logs);
   const double x = std::log(std::max(run, 1e-9));
   c.relativeChange = run / median(history) - 1.0;
   c.critical = studentTQuantile(1.0 - o.alpha, n - 1.0);

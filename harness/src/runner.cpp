@@ -97,11 +97,7 @@ std::map<std::string, double> spreadOver(const std::vector<MetricMap>& runs) {
       v.push_back(*it->second.value);
     }
     if (v.size() != runs.size()) continue;
-    double mean = 0.0, var = 0.0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    for (double x : v) var += (x - mean) * (x - mean);
-    out[key] = std::sqrt(var / static_cast<double>(v.size() - 1));
+    out[key] = sampleStdDev(v);
   }
   return out;
 }

@@ -18,6 +18,21 @@ double median(std::vector<double> v) {
   return (lo + hi) / 2.0;
 }
 
+double sampleMean(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+double sampleStdDev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double mean = sampleMean(v);
+  double ss = 0.0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / static_cast<double>(v.size() - 1));
+}
+
 double lowerQuartile(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());

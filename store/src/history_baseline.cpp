@@ -2,22 +2,9 @@
 
 #include "shadowbench/harness/statistics.h"
 
-#include <cmath>
+#include <algorithm>
 
 namespace sb::store {
-
-namespace {
-
-double sampleSd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double mean = 0.0;
-  for (double x : v) mean += x / static_cast<double>(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
-}  // namespace
 
 BaselineScenario baselineFromHistory(const std::vector<HistoryEntry>& history, const HistoryOptions& options) {
   BaselineScenario b;
@@ -34,7 +21,7 @@ BaselineScenario baselineFromHistory(const std::vector<HistoryEntry>& history, c
   for (const auto& [key, v] : values) {
     b.metrics[key] = MetricValue::of(median(v));
     double recorded = spreads.count(key) ? median(spreads[key]) : 0.0;
-    b.metricSpread[key] = std::max(recorded, sampleSd(v));
+    b.metricSpread[key] = std::max(recorded, sampleStdDev(v));
   }
   return b;
 }

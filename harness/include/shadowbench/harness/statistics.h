@@ -24,6 +24,8 @@ TestResult mannWhitneyU(const std::vector<double>& a, const std::vector<double>&
 TestResult kolmogorovSmirnov(const std::vector<double>& a, const std::vector<double>& b);
 
 double median(std::vector<double> v);
+double sampleMean(const std::vector<double>& v);    // 0 for none
+double sampleStdDev(const std::vector<double>& v);  // with n - 1; 0 for fewer than two
 // The 25th percentile (linear interpolation between order statistics, as numpy's default). Frame
 // times on a shared machine are a fast mode plus slow outliers; the lower quartile follows the fast
 // mode and varies about a third as much from run to run as the median (docs/harness.md).
