@@ -194,8 +194,9 @@ RunSummary runSuites(const std::vector<Suite>& suites, RendererEngine& renderer,
   return summary;
 }
 
-std::string utcNow() {
-  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+std::string utcNow() { return utcIso(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())); }
+
+std::string utcIso(std::time_t t) {
   std::tm tm{};
   gmtime_r(&t, &tm);
   char buf[32];

@@ -12,6 +12,8 @@ namespace {
 
 }  // namespace
 
+std::string sqlExcerpt(const std::string& sql) { return sql.size() > 200 ? sql.substr(0, 200) + "..." : sql; }
+
 int64_t Row::integer(size_t i) const {
   const Value& v = values.at(i);
   if (const auto* n = std::get_if<int64_t>(&v)) return *n;

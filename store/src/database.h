@@ -38,6 +38,9 @@ struct Row {
 
 enum class Dialect { Sqlite, Postgres };
 
+// A statement as an error message quotes it: its first 200 characters.
+std::string sqlExcerpt(const std::string& sql);
+
 class Database {
  public:
   virtual ~Database() = default;

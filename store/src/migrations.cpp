@@ -2,7 +2,6 @@
 
 #include "shadowbench/store/store.h"
 
-#include <ctime>
 #include <regex>
 
 namespace sb::store {
@@ -118,15 +117,6 @@ std::string forDialect(std::string sql, Dialect d) {
   return std::regex_replace(sql, std::regex(R"(\{blob\})"), pg ? "BYTEA" : "BLOB");
 }
 
-std::string nowUtc() {
-  std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 bool hasSchemaTable(Database& db) {
   const char* sql = db.dialect() == Dialect::Sqlite
                         ? "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'shadowbench_schema'"
@@ -168,7 +158,7 @@ void migrate(Database& db, int target, const std::string& byVersion) {
   for (; v < target; ++v) {
     db.script(forDialect(kMigrations[v], db.dialect()));
     db.exec("INSERT INTO shadowbench_schema (version, applied_at, by_version) VALUES ($1, $2, $3)",
-            {static_cast<int64_t>(v + 1), nowUtc(), byVersion});
+            {static_cast<int64_t>(v + 1), utcNow(), byVersion});
   }
   t.done();
 }

@@ -25,8 +25,6 @@ enum Oid : pqxx::oid {
   kNumeric = 1700,
 };
 
-std::string excerpt(const std::string& sql) { return sql.size() > 200 ? sql.substr(0, 200) + "..." : sql; }
-
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -188,7 +186,7 @@ class PostgresDatabase : public Database {
  private:
   [[noreturn]] void fail(const std::string& sql, const std::string& why) {
     if (mOpen) mFailed = true;
-    throw DatabaseError(mWhere + ": " + trimmed(why) + " in: " + excerpt(sql));
+    throw DatabaseError(mWhere + ": " + trimmed(why) + " in: " + sqlExcerpt(sql));
   }
 
   template <typename Exec>

@@ -32,8 +32,6 @@ std::string numbered(const std::string& sql) {
   return out;
 }
 
-std::string excerpt(const std::string& sql) { return sql.size() > 200 ? sql.substr(0, 200) + "..." : sql; }
-
 class SqliteDatabase : public Database {
  public:
   explicit SqliteDatabase(std::string path) : mPath(std::move(path)) {
@@ -88,7 +86,7 @@ class SqliteDatabase : public Database {
     if (sqlite3_exec(mDb, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
       std::string why = err ? err : sqlite3_errmsg(mDb);
       sqlite3_free(err);
-      throw DatabaseError(mPath + ": " + why + " in: " + excerpt(sql));
+      throw DatabaseError(mPath + ": " + why + " in: " + sqlExcerpt(sql));
     }
   }
 
@@ -113,7 +111,7 @@ class SqliteDatabase : public Database {
   }
 
   [[noreturn]] void fail(const std::string& sql) const {
-    throw DatabaseError(mPath + ": " + sqlite3_errmsg(mDb) + " in: " + excerpt(sql));
+    throw DatabaseError(mPath + ": " + sqlite3_errmsg(mDb) + " in: " + sqlExcerpt(sql));
   }
 
   void bind(sqlite3_stmt* st, int i, const Value& v, const std::string& sql) const {

@@ -53,17 +53,11 @@ std::unique_ptr<Database> openDatabase(const std::string& uri) {
 // ISO 8601 (UTC, seconds) of `iso` minus `days` days; `iso` empty: now.
 std::string daysBefore(const std::string& iso, int days) {
   std::tm tm{};
-  if (iso.empty()) {
-    std::time_t t = std::time(nullptr);
-    gmtime_r(&t, &tm);
-  } else if (!strptime(iso.c_str(), "%Y-%m-%dT%H:%M:%S", &tm)) {
+  if (iso.empty()) return daysBefore(utcNow(), days);
+  if (!strptime(iso.c_str(), "%Y-%m-%dT%H:%M:%S", &tm)) {
     throw StoreError("not an ISO 8601 time: \"" + iso + "\"");
   }
-  std::time_t t = timegm(&tm) - static_cast<std::time_t>(days) * 86400;
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
+  return utcIso(timegm(&tm) - static_cast<std::time_t>(days) * 86400);
 }
 
 constexpr const char* kRunColumns =

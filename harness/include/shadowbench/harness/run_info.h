@@ -5,6 +5,7 @@
 // per CPU model), when, and the run group that ties the shards of one nightly together.
 #include "shadowbench/harness/engines.h"
 
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct RunInfo {
   double reportSeconds = 0.0;   // spent writing the report files so far (all writes before this one)
 };
 
-std::string utcNow();  // ISO 8601 with seconds, e.g. 2026-12-13T16:55:14Z
+std::string utcNow();              // ISO 8601 with seconds, e.g. 2026-12-13T16:55:14Z
+std::string utcIso(std::time_t t);  // the same form for any time
 
 }  // namespace sb
