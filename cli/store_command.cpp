@@ -8,6 +8,7 @@
 #include "shadowbench/store/store.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -92,7 +93,8 @@ int importBaselines(const StoreOptions& o) {
     run.cpuModel = o.cpuModel;
     run.host = "imported";
     run.exitCode = kExitOk;
-    for (const Entry& e : entries) run.suites.push_back(e.suite);
+    for (const Entry& e : entries)
+      if (std::find(run.suites.begin(), run.suites.end(), e.suite) == run.suites.end()) run.suites.push_back(e.suite);
     s->beginRun(run, fs::absolute(dir).string());
     for (const Entry& e : entries) {
       ScenarioResult r;

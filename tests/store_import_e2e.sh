@@ -16,6 +16,7 @@ echo "$out"
 grep -q '^2 baselines imported as 1 runs' <<<"$out"
 test "$(sqlite3 "$store" "SELECT complete || ' ' || branch || ' ' || cpu_model FROM runs WHERE id = 'import-20261213-165500-ab12'")" = "1 main AMD EPYC 7B13"
 test "$(sqlite3 "$store" "SELECT COUNT(*) FROM scenarios WHERE run_id = 'import-20261213-165500-ab12'")" -eq 2
+test "$(sqlite3 "$store" "SELECT suites FROM runs WHERE id = 'import-20261213-165500-ab12'")" = '["smoke"]'  # each suite once
 test "$(sqlite3 "$store" "SELECT COUNT(*) FROM metrics m JOIN scenarios s ON s.id = m.scenario_id WHERE s.name = 'jitter-flicker'")" -gt 0
 again=$("$sb" store import "$tmp/base" --store "$store")
 grep -q '^0 baselines imported as 0 runs into .*; 2 already there' <<<"$again"

@@ -83,7 +83,8 @@ std::vector<GateResult> gatesFrom(const Json& list, const Reader& r, const std::
     gr.verdict = verdictFrom(r.str(g, "status", at), r, at + ".status");
     gr.reason = r.str(g, "reason", at);
     auto v = g.find("value");
-    gr.value = r.value(v == g.end() ? Json(nullptr) : *v, gr.verdict == Verdict::Pass ? "" : gr.reason, at + ".value");
+    // report.json keeps no note for a gate's null value; its reason says why there is none.
+    gr.value = r.value(v == g.end() ? Json(nullptr) : *v, gr.reason, at + ".value");
     out.push_back(std::move(gr));
   }
   return out;
