@@ -148,7 +148,12 @@ int runRun(const RunCommandOptions& o) {
   ro.run = runIdentity(o.suites, o.identity);
   ro.run.device = renderer->device();
   ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
-  auto storedBaseline = [&](const std::string& suite, const std::string& scenario) { return folderBaseline(suites, o.baseline, suite, scenario); };
+  // The baseline report.html shows beside the run's values is the one the gates compared with: with
+  // --baseline-from-store that is the history, not a folder baseline that may also exist.
+  auto storedBaseline = [&](const std::string& suite, const std::string& scenario) -> std::optional<StoredBaseline> {
+    if (o.baselineFromStore) return std::nullopt;
+    return folderBaseline(suites, o.baseline, suite, scenario);
+  };
   ConsoleAndReport console(report, storedBaseline);
   std::optional<store::StoreSink> storeSink;
   std::vector<ResultSink*> sinks{&console};

@@ -41,7 +41,10 @@ for i in 1 2 3 4 5 6 7 8; do
   set -e
   echo "run $i: exit $code"
   grep -E '^(pass|fail|inconclusive|error) |gate shadow-cost' "$work/run$i.log" || true
+  # A folder baseline beside the suites too: the gates must not read it, nor the report show it.
+  if [[ $i -eq 1 ]]; then "$sb" bless "$work/run1" --why "a folder baseline the store's runs must ignore" --all >/dev/null; fi
 done
+test -d "$work/baselines/smoke"
 python3 - "$work" <<'PY'
 import json, sys
 work = sys.argv[1]
@@ -59,6 +62,8 @@ for i in range(1, 9):
                 assert g["status"] in ("pass", "skipped"), (i, sc["name"], g)
         if i <= 5:
             assert all(c["verdict"] == "fails as expected" for c in sc["controls"]), (i, sc["name"], sc["controls"])
+    if i >= 2:
+        assert all(sc["baseline"] is None for sc in report["scenarios"]), (i, "a folder baseline shown beside history-gated values")
     print(f"run {i}: shadow-cost {gate['status']}: {gate['reason']}")
 PY
 echo "store history e2e ($backend): ok"
