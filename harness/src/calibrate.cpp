@@ -36,9 +36,9 @@ std::map<std::string, std::vector<double>> gateValues(const Scenario& s, const s
     shifted.seeds.base += s.seeds.offsets.front() + i;
     shifted.seeds.offsets = {0};
     Deadline deadline{Clock::now(), s.timeLimitS};
-    Measurements m = renderScenario(shifted, scene, renderer, reference, {s.frames, false}, deadline, seconds);
+    Measurements m = renderScenario(shifted, scene, renderer, reference, {s.frames, false, timingOnlyFrames(s, s.frames)}, deadline, seconds);
     MetricMap metrics = measure(shifted, m, o.measure);
-    for (const GateResult& r : evaluateGates(shifted, gates, metrics, passStats(m.frames), std::nullopt)) {
+    for (const GateResult& r : evaluateGates(shifted, gates, metrics, passStats(m), std::nullopt)) {
       keys[r.name] = r.metric;
       if (r.value.value) out[r.name].push_back(*r.value.value);
     }

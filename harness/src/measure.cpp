@@ -235,7 +235,7 @@ void reprojected(const Scenario& s, const Measurements& m, MetricMap& out) {
 }
 
 void costs(const Scenario& s, const Measurements& m, MetricMap& out) {
-  for (const auto& [pass, stats] : passStats(m.frames)) out[costKey("pass_ms", pass)] = MetricValue::of(stats.medianMs);
+  for (const auto& [pass, stats] : passStats(m)) out[costKey("pass_ms", pass)] = MetricValue::of(stats.medianMs);
   std::vector<double> frameMs, rays;
   for (const RenderedFrame& f : m.frames) {
     double sum = 0.0;
@@ -328,10 +328,12 @@ std::string costKey(std::string_view metric, std::string_view pass) {
   return pass.empty() ? std::string(metric) : std::string(metric) + "/" + std::string(pass);
 }
 
-std::map<std::string, PassStats> passStats(const std::vector<RenderedFrame>& frames) {
+std::map<std::string, PassStats> passStats(const Measurements& m) {
   std::map<std::string, PassStats> out;
-  for (const RenderedFrame& f : frames)
+  for (const RenderedFrame& f : m.frames)
     for (const auto& [pass, ms] : f.passMs) out[pass].samplesMs.push_back(ms);
+  for (const auto& frame : m.timingOnlyPassMs)
+    for (const auto& [pass, ms] : frame) out[pass].samplesMs.push_back(ms);
   for (auto& [pass, stats] : out) stats.medianMs = median(stats.samplesMs);
   return out;
 }

@@ -26,6 +26,11 @@ std::vector<uint32_t> referenceFrames(const Scenario& s, uint32_t frames) {
 
 }  // namespace
 
+uint32_t timingOnlyFrames(const Scenario& s, uint32_t frames) {
+  if (s.timingFrames <= s.frames) return 0;
+  return static_cast<uint32_t>(static_cast<uint64_t>(s.timingFrames - s.frames) * frames / s.frames);
+}
+
 Measurements renderScenario(const Scenario& s, const Scene& scene, RendererEngine& renderer, ReferenceEngine& reference,
                             const RenderRequest& request, const Deadline& deadline, std::map<std::string, double>& seconds) {
   Measurements m;
@@ -38,6 +43,10 @@ Measurements renderScenario(const Scenario& s, const Scene& scene, RendererEngin
   for (uint32_t k = 0; k < request.frames; ++k) {
     m.frames.push_back(renderer.render(k % s.frames));
     deadline.check("frame " + std::to_string(k));
+  }
+  for (uint32_t k = 0; k < request.timingOnly; ++k) {
+    m.timingOnlyPassMs.push_back(renderer.render((request.frames + k) % s.frames).passMs);
+    deadline.check("timing frame " + std::to_string(request.frames + k));
   }
   // After the timed frames, not among them: state a renderer carries from frame to frame (history,
   // refitted structures, reused buffers) is what would make the second render of frame 0 differ.

@@ -40,10 +40,10 @@ ControlResult runControl(const Scenario& s, const ControlSpec& c, const Baseline
     // the scenario may be: a noisy machine must not turn a working cost gate into "inconclusive".
     uint32_t frames = patched.frames;
     for (uint32_t attempt = 0;; ++attempt) {
-      Measurements m = renderScenario(patched, scene, renderer, reference, {frames, false}, deadline, seconds);
+      Measurements m = renderScenario(patched, scene, renderer, reference, {frames, false, timingOnlyFrames(patched, frames)}, deadline, seconds);
       auto t = Clock::now();
       MetricMap metrics = measure(patched, m, o.measure);
-      r.gates = evaluateGates(patched, controlGates(s, c), metrics, passStats(m.frames), healthy);
+      r.gates = evaluateGates(patched, controlGates(s, c), metrics, passStats(m), healthy);
       seconds["metrics"] += secondsSince(t);
       bool anyFail = false, anyInconclusive = false;
       for (const GateResult& g : r.gates) {
@@ -121,10 +121,10 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
   first.seeds.base += s.seeds.offsets.front();
   uint32_t frames = s.frames;
   for (uint32_t attempt = 0;; ++attempt) {
-    Measurements m = renderScenario(first, scene, renderer, reference, {frames, true}, deadline, r.harnessSeconds);
+    Measurements m = renderScenario(first, scene, renderer, reference, {frames, true, timingOnlyFrames(first, frames)}, deadline, r.harnessSeconds);
     auto t = Clock::now();
     r.metrics = measure(first, m, o.measure);
-    r.passes = passStats(m.frames);
+    r.passes = passStats(m);
     r.counters = m.frames.empty() ? std::map<std::string, double>{} : m.frames.back().counters;
     r.gates = evaluateGates(first, s.gates, r.metrics, r.passes, baseline);
     r.harnessSeconds["metrics"] += secondsSince(t);

@@ -93,7 +93,7 @@ std::vector<Variant> variants() {
 
 GateResult evaluate(const Scenario& s, const GateSpec& g) {
   Measurements m = fakeRun(s);
-  return evaluateGates(s, {g}, measure(s, m), passStats(m.frames), std::nullopt).at(0);
+  return evaluateGates(s, {g}, measure(s, m), passStats(m), std::nullopt).at(0);
 }
 
 TEST(GateCoverage, WhatTheParserAcceptsIsMeasuredAndWhatItRefusesIsNot) {

@@ -46,6 +46,23 @@ TEST(Runner, HealthyScenarioPassesWhileItsControlFails) {
   EXPECT_EQ(r.frames, 2 * (1 + 4) + 1);  // scenario and control, warm-up and timed each, and frame 0 again
 }
 
+TEST(Runner, TimingFramesAddCostSamplesWithoutChangingWhatIsMeasured) {
+  FakeRenderer plain, timed;
+  Suite a = suite(std::string(R"({"name": "a", "description": "d", )") + kFlickerGates + "}");
+  Suite b = suite(std::string(R"({"name": "a", "description": "d", "timing_frames": 12, )") + kFlickerGates + "}");
+  RunSummary pa = run({a}, plain), pb = run({b}, timed);
+  ASSERT_EQ(pb.results[0].status, Status::Pass) << pb.results[0].error;
+  EXPECT_EQ(pa.results[0].passes.at("shadows").samplesMs.size(), 4u);
+  EXPECT_EQ(pb.results[0].passes.at("shadows").samplesMs.size(), 12u);
+  EXPECT_EQ(timed.frames, plain.frames + 8);  // eight more frames rendered, for their timings
+  // The quality metrics see the four measured frames only.
+  for (const auto& [key, v] : pa.results[0].metrics) {
+    if (key.rfind("pass_ms", 0) == 0) continue;
+    ASSERT_TRUE(pb.results[0].metrics.count(key)) << key;
+    EXPECT_EQ(v.value, pb.results[0].metrics.at(key).value) << key;
+  }
+}
+
 TEST(Runner, AControlThatPassesMeansTheGateLostItsPower) {
   FakeRenderer r;
   Suite s = suite(std::string(R"({"name": "weak", "description": "d", )") + kFlickerGates + R"(,

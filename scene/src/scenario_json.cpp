@@ -141,6 +141,7 @@ nlohmann::ordered_json toJson(const Scenario& s) {
   j["resolution"] = Json::array({s.width, s.height});
   j["frames"] = s.frames;
   j["warmup_frames"] = s.warmupFrames;
+  if (s.timingFrames != 0) j["timing_frames"] = s.timingFrames;
   j["frame_rate"] = s.frameRate;
   j["time_limit_s"] = s.timeLimitS;
   Json cam{{"near", s.camera.nearZ}, {"far", s.camera.farZ}};

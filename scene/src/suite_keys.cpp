@@ -9,7 +9,7 @@ const std::map<std::string_view, KeyList>& suiteKeys() {
   static const std::map<std::string_view, KeyList> kKeys = {
       {"suite", {"$schema", "schema_version", "name", "description", "defaults", "cost_gates", "scenarios"}},
       {"cost_gate", {"pass", "threshold"}},
-      {"scenario", {"name", "description", "tags", "resolution", "frames", "warmup_frames", "frame_rate", "time_limit_s", "camera",
+      {"scenario", {"name", "description", "tags", "resolution", "frames", "warmup_frames", "timing_frames", "frame_rate", "time_limit_s", "camera",
                     "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"}},
       {"camera", {"eye", "target", "up", "fov_y_deg", "near", "far", "path"}},
       {"camera.path", {"t", "eye", "target", "up", "fov_y_deg"}},

@@ -445,6 +445,11 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   parseResolution(r, s, sc);
   sc.frames = r.integer(s, "frames", sc.frames, 1, kMaxFrames);
   sc.warmupFrames = r.integer(s, "warmup_frames", sc.warmupFrames, 0, 1000);
+  sc.timingFrames = r.integer(s, "timing_frames", sc.timingFrames, 1, kMaxFrames);
+  if (sc.timingFrames != 0 && sc.timingFrames < sc.frames) {
+    r.error(s.child("timing_frames"), "timing_frames (" + std::to_string(sc.timingFrames) + ") must be at least frames (" +
+                                          std::to_string(sc.frames) + "): every measured frame is timed");
+  }
   sc.frameRate = r.number(s, "frame_rate", sc.frameRate, 1e-3, 1e4);
   sc.timeLimitS = r.number(s, "time_limit_s", sc.timeLimitS, 1.0, 86400.0);
   Node cam = s.child("camera");

@@ -285,6 +285,8 @@ const Case kCases[] = {
      "did you mean \"renderer\"?"},
     {"defaults_bad_value", R"({"defaults": {"frames": -1}, "scenarios": [{"name": "a", "description": "d"}]})", false, "defaults.frames",
      "expected an integer in [1, 100000], got -1"},
+    {"timing_frames_below_frames", R"({"timing_frames": 2})", true, "scenarios[0].timing_frames",
+     "timing_frames (2) must be at least frames (4): every measured frame is timed"},
     {"defaults_name", R"({"defaults": {"name": "x"}, "scenarios": [{"name": "a", "description": "d"}]})", false, "defaults.name",
      "cannot be a default"},
 };

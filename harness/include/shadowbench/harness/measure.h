@@ -19,6 +19,9 @@ struct Measurements {
   std::vector<RenderedFrame> frames;              // the timed frames, in order
   std::map<uint32_t, ReferenceFrame> references;  // by timed frame index
   std::optional<RenderedFrame> repeat;            // frame 0 rendered again after the timed frames
+  // Pass timings of the frames rendered for their timings only (Scenario::timingFrames), after
+  // the measured frames; their images were not kept.
+  std::vector<std::map<std::string, double>> timingOnlyPassMs;
 };
 
 struct MeasureOptions {
@@ -36,6 +39,7 @@ std::string costKey(std::string_view metric, std::string_view pass = {});
 MetricMap measure(const Scenario& scenario, const Measurements& m, const MeasureOptions& o = {});
 
 // Per-pass medians and samples over the timed frames.
-std::map<std::string, PassStats> passStats(const std::vector<RenderedFrame>& frames);
+// Every timed frame's pass times, the measured frames' and the timing-only ones'.
+std::map<std::string, PassStats> passStats(const Measurements& m);
 
 }  // namespace sb

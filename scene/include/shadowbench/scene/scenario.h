@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -189,6 +190,11 @@ struct Scenario {
   uint32_t height = 180;
   uint32_t frames = 8;
   uint32_t warmupFrames = 2;
+  // Frames whose pass timings make the cost samples, at least `frames` (0: `frames`). Those past
+  // `frames` repeat the scenario's frames and are timed only: a cost gate needs more samples than
+  // the quality metrics, and these skip the reference, the metrics and the images.
+  uint32_t timingFrames = 0;
+  uint32_t timedFrames() const { return std::max(frames, timingFrames); }
   double frameRate = 30.0;  // frame k is at t = k / frameRate
   double timeLimitS = 300.0;
   CameraTrack camera;
