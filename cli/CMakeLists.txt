@@ -15,6 +15,8 @@ add_executable(shadowbench
   store_command.cpp
   store_options.cpp
   merge_command.cpp
+  embree_workload.cpp
+  history_command.cpp
 )
 target_include_directories(shadowbench PRIVATE .)
 target_link_libraries(shadowbench PRIVATE shadowbench::reference shadowbench::renderer shadowbench::image shadowbench::harness

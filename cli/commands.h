@@ -22,5 +22,6 @@ Command addRunCommand(CLI::App& app);
 Command addCalibrateCommand(CLI::App& app);
 Command addStoreCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
+Command addHistoryCommand(CLI::App& app);
 
 }  // namespace sb::cli

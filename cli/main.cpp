@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   commands.push_back(sb::cli::addCalibrateCommand(app));
   commands.push_back(sb::cli::addStoreCommand(app));
   commands.push_back(sb::cli::addMergeCommand(app));
+  commands.push_back(sb::cli::addHistoryCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,14 @@
 // `shadowbench run SUITE...`: every selected scenario through the renderer and the reference,
 // metrics, gates and controls; report.json, report.html, benchmark.json and junit.xml after each scenario.
 #include "commands.h"
+#include "embree_workload.h"
 #include "engine_factory.h"
 #include "run_identity.h"
 #include "store_options.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
+#include "shadowbench/harness/machine_workload.h"
 #include "shadowbench/harness/runner.h"
 #include "shadowbench/reports/report_files.h"
 #include "shadowbench/reports/report_json.h"
@@ -31,6 +33,8 @@ struct RunCommandOptions {
   std::string store;  // empty: SHADOWBENCH_STORE, else no store
   bool baselineFromStore = false;
   size_t baselineRuns = kDefaultBaselineRuns;
+  std::optional<size_t> analysisWindow;  // the store's history analysis (docs/history.md)
+  std::optional<double> analysisAlpha;
   IdentityOptions identity;
   EngineOptions engines;
 };
@@ -97,7 +101,7 @@ std::optional<StoredBaseline> folderBaseline(const std::vector<Suite>& suites, c
 // only the metrics its baseline gates name.
 BaselineScenario historyBaseline(const store::Store& s, const std::vector<Suite>& suites, const RunInfo& run, size_t runs,
                                  const HistoryOptions& history, const std::string& suite, const std::string& scenario) {
-  store::SeriesKey key{suite, scenario, run.branch, run.device.name, run.cpuModel};
+  store::SeriesKey key{suite, scenario, run.branch, run.device.name, run.cpuModel, run.device.driverVersion, run.device.mesaVersion};
   std::vector<std::string> keys;
   for (const Suite& su : suites)
     if (su.name == suite)
@@ -112,6 +116,11 @@ int storeOutcome(const store::StoreSink& sink, const store::Store& s, const RunI
   for (const std::string& e : sink.errors()) std::cerr << "error: --store: " << e << "\n";
   if (sink.errors().empty()) {
     std::cout << "stored: run " << run.id << " in " << s.where() << "\n";
+    for (const store::Finding& f : sink.findings())
+      if (f.isNew)
+        std::cout << "history: new " << toString(f.kind) << " in " << f.key.suite << "/" << f.key.scenario << " " << f.series
+                  << (f.kind == store::FindingKind::Step ? " at run " + f.runId : " since run " + f.runId)
+                  << (f.relative ? " (" + std::to_string(static_cast<int>(std::lround(*f.relative * 100))) + "%)" : "") << "\n";
     return exitCode;
   }
   std::cerr << "error: --store: the run stays incomplete in " << s.where() << " (the report files hold every result)\n";
@@ -132,6 +141,10 @@ int runRun(const RunCommandOptions& o) {
   std::filesystem::create_directories(out);
   ro.outDir = out;
 
+  if ((o.analysisWindow || o.analysisAlpha) && storeUri(o.store).empty()) {
+    std::cerr << "error: --analysis-" << (o.analysisWindow ? "window" : "alpha") << ": the history analysis runs in a store: give --store URI or set SHADOWBENCH_STORE\n";
+    return kExitBadInput;
+  }
   if (o.baselineFromStore && storeUri(o.store).empty()) {
     std::cerr << "error: --baseline-from-store: no store: give --store URI or set SHADOWBENCH_STORE\n";
     return kExitBadInput;
@@ -147,6 +160,14 @@ int runRun(const RunCommandOptions& o) {
   std::unique_ptr<ReferenceEngine>& reference = engines->reference;
   ro.run = runIdentity(o.suites, o.identity);
   ro.run.device = renderer->device();
+  // Before any scenario, on the same device and in the same process: the yardstick cost series are
+  // also read against (machine_workload.h). A renderer that cannot draw it will fail the scenarios
+  // too, and say why there; the run goes on without the yardstick.
+  try {
+    ro.run.workloadMs = measureMachineWorkload(*renderer, embreeWorkloadLoop());
+  } catch (const std::exception& e) {
+    std::cerr << "warning: the machine workload failed, costs will have no machine ratio: " << e.what() << "\n";
+  }
   ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
   // The baseline report.html shows beside the run's values is the one the gates compared with: with
   // --baseline-from-store that is the history, not a folder baseline that may also exist.
@@ -157,7 +178,10 @@ int runRun(const RunCommandOptions& o) {
   ConsoleAndReport console(report, storedBaseline);
   std::optional<store::StoreSink> storeSink;
   std::vector<ResultSink*> sinks{&console};
-  if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string()));
+  store::AnalysisOptions analysis;
+  if (o.analysisWindow) analysis.window = *o.analysisWindow;
+  if (o.analysisAlpha) analysis.series.changePoints.alpha = *o.analysisAlpha;
+  if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string(), analysis));
   SinkList sink(sinks);
   // The suite's cost gates share its family-wise significance level (history_gate.h).
   HistoryOptions history;
@@ -192,6 +216,10 @@ Command addRunCommand(CLI::App& app) {
   sub->add_flag("--baseline-from-store", o->baselineFromStore,
                 "Gates compare with the last runs of the same suite, scenario, branch, device and CPU model in the store, not a baseline folder");
   sub->add_option("--baseline-runs", o->baselineRuns, "How many earlier runs --baseline-from-store reads (default 20)")->check(CLI::Range(1, 1000));
+  sub->add_option("--analysis-window", o->analysisWindow, "With a store: runs each series' change points and drift are found over (default 60)")
+      ->check(CLI::Range(2, 100000));
+  sub->add_option("--analysis-alpha", o->analysisAlpha, "With a store: each change point's significance level (default 0.00002, docs/history.md)")
+      ->check(CLI::Range(1e-12, 0.5));
   sub->add_option("--branch", o->identity.branch, "The branch the run is from (default: the CI's variables, else git)");
   sub->add_option("--run-group", o->identity.group, "Ties the shards of one run together (default: $SHADOWBENCH_RUN_GROUP, the CI's pipeline id, else the run's id)");
   sub->add_option("--device", o->engines.device, "Vulkan device name or index");

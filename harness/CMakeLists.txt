@@ -17,6 +17,7 @@ add_library(shadowbench_harness
   src/previews.cpp
   src/baseline_store.cpp
   src/history_gate.cpp
+  src/machine_workload.cpp
 )
 add_library(shadowbench::harness ALIAS shadowbench_harness)
 target_include_directories(shadowbench_harness PUBLIC include)

@@ -103,6 +103,7 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
             {"cpu_model", run.cpuModel},
             {"shard", run.shard},
             {"device", device},
+            {"machine_workload_ms", run.workloadMs},
             {"harness_seconds", seconds}};
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
               {"exit_code", exitCodeFor(results)}};

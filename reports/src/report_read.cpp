@@ -195,6 +195,9 @@ ReadReport readReport(const std::filesystem::path& path) {
       if (s.is_string()) out.run.suites.push_back(s.get<std::string>());
   if (const auto d = run.find("device"); d != run.end() && d->is_object())
     out.run.device = {r.optStr(*d, "name"), r.optStr(*d, "driver"), r.optStr(*d, "driver_version"), r.optStr(*d, "mesa_version")};
+  if (const auto w = run.find("machine_workload_ms"); w != run.end() && w->is_object())
+    for (const auto& [name, ms] : w->items())
+      if (ms.is_number()) out.run.workloadMs[name] = ms.get<double>();
   if (const auto hs = run.find("harness_seconds"); hs != run.end() && hs->is_object() && hs->contains("reports") && (*hs)["reports"].is_number())
     out.run.reportSeconds = (*hs)["reports"].get<double>();
   if (const auto e = j.find("exit_code"); e != j.end() && e->is_number_integer()) out.run.exitCode = e->get<int>();

@@ -71,6 +71,7 @@ inline RunInfo sampleRun() {
   r.branch = "main";
   r.host = "ci-runner-1";
   r.cpuModel = "AMD EPYC 7B13";
+  r.workloadMs = {{"reference", 21.5}, {"renderer", 1.25}};
   r.device = {"llvmpipe (LLVM 15.0.6, 256 bits)", "llvmpipe", "25.0.7", "25.0.7"};
   r.exitCode = 1;
   return r;

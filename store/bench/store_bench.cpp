@@ -119,7 +119,7 @@ void BM_ReadHistory(benchmark::State& state) {
     fill(*st, 200000, 1000, 3);
     return st;
   }();
-  store::SeriesKey key{"nightly", "scenario-1", "main", "llvmpipe (LLVM 15.0.6, 256 bits)", "AMD EPYC 7B13"};
+  store::SeriesKey key{"nightly", "scenario-1", "main", "llvmpipe (LLVM 15.0.6, 256 bits)", "AMD EPYC 7B13", "", ""};
   size_t n = static_cast<size_t>(state.range(0));
   // What a run's baseline lookup reads: the metrics its baseline gates name (two here), all passes.
   const std::vector<std::string> gated{"metric3/visibility/all/light0", "metric7/visibility/all/light0"};

@@ -106,6 +106,43 @@ CREATE TABLE blessings (
 );
 CREATE INDEX blessings_scenario ON blessings (suite, scenario);
 )",
+    // 2: each run's machine workload, and the history analysis's findings (docs/history.md): the
+    // steps and drifts of each series, found as each run is recorded. A series is a scenario's
+    // metric or pass cost on one branch, device, driver, Mesa version and CPU model.
+    R"(
+CREATE TABLE workloads (
+  run_id TEXT NOT NULL REFERENCES runs (id) ON DELETE CASCADE,
+  workload TEXT NOT NULL,
+  ms {real} NOT NULL,
+  PRIMARY KEY (run_id, workload)
+);
+CREATE TABLE findings (
+  id {id},
+  suite TEXT NOT NULL,
+  scenario TEXT NOT NULL,
+  branch TEXT NOT NULL,
+  device TEXT NOT NULL,
+  driver_version TEXT NOT NULL,
+  mesa_version TEXT NOT NULL,
+  cpu_model TEXT NOT NULL,
+  series TEXT NOT NULL,
+  kind TEXT NOT NULL,
+  run_id TEXT NOT NULL REFERENCES runs (id) ON DELETE CASCADE,
+  first_run_id TEXT NOT NULL REFERENCES runs (id) ON DELETE CASCADE,
+  last_run_id TEXT NOT NULL REFERENCES runs (id) ON DELETE CASCADE,
+  before_value {real} NOT NULL,
+  after_value {real} NOT NULL,
+  absolute_change {real} NOT NULL,
+  relative_change {real},
+  p_value {real} NOT NULL,
+  slope {real},
+  relative_slope {real},
+  found_by TEXT NOT NULL REFERENCES runs (id) ON DELETE CASCADE
+);
+CREATE INDEX findings_series ON findings (suite, scenario, series);
+CREATE INDEX findings_run ON findings (run_id);
+CREATE INDEX runs_machine ON runs (complete, branch, device, driver_version, mesa_version, cpu_model, started_at);
+)",
 };
 
 constexpr int kKnown = static_cast<int>(sizeof kMigrations / sizeof kMigrations[0]);

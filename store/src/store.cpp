@@ -118,12 +118,16 @@ void Store::beginRun(const RunInfo& run, const std::string& runDir) {
   if (!mDb->query("SELECT 1 FROM runs WHERE id = $1", {run.id}).empty())
     throw StoreError(where() + ": run " + run.id + " is already in the store");
   try {
+    Transaction t(*mDb);
     mDb->exec(
         "INSERT INTO runs (id, run_group, complete, suites, suite_hash, commit_sha, branch, device, driver, driver_version, mesa_version, host, "
         "cpu_model, shard, started_at, run_dir, shadowbench_version) VALUES ($1, $2, 0, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16)",
         {run.id, run.group.empty() ? run.id : run.group, Json(run.suites).dump(), run.suiteHash, run.commit, run.branch, run.device.name,
          run.device.driver, run.device.driverVersion, run.device.mesaVersion, run.host, run.cpuModel, run.shard, run.start, runDir,
          text(SHADOWBENCH_VERSION)});
+    for (const auto& [workload, ms] : run.workloadMs)
+      mDb->exec("INSERT INTO workloads (run_id, workload, ms) VALUES ($1, $2, $3)", {run.id, workload, ms});
+    t.done();
   } catch (const DatabaseError& e) {
     throw StoreError(std::string("recording run ") + run.id + ": " + e.what());
   }
@@ -195,15 +199,18 @@ std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, co
                                          const std::vector<std::string>* metrics) const {
   const std::string picked =
       "SELECT s.id AS sid, r.id AS rid, r.commit_sha, r.started_at, s.status FROM scenarios s JOIN runs r ON r.id = s.run_id "
-      "WHERE r.complete = 1 AND s.suite = $1 AND s.name = $2 AND (CAST($3 AS TEXT) = '' OR r.branch = $3) "
-      "AND (CAST($4 AS TEXT) = '' OR r.device = $4) AND (CAST($5 AS TEXT) = '' OR r.cpu_model = $5) AND r.id <> $6 "
+      "WHERE r.complete = 1 AND s.suite = $1 AND s.name = $2 AND ((CAST($3 AS TEXT) = '' AND $11 = 0) OR r.branch = $3) "
+      "AND ((CAST($4 AS TEXT) = '' AND $11 = 0) OR r.device = $4) AND ((CAST($5 AS TEXT) = '' AND $11 = 0) OR r.cpu_model = $5) AND r.id <> $6 "
+      "AND ((CAST($9 AS TEXT) = '' AND $11 = 0) OR r.driver_version = $9) AND ((CAST($10 AS TEXT) = '' AND $11 = 0) OR r.mesa_version = $10) "
       "AND ($8 = 0 OR s.status = 'pass' OR EXISTS (SELECT 1 FROM blessings b WHERE b.run_id = r.id AND b.suite = s.suite AND b.scenario = s.name)) "
       "ORDER BY r.started_at DESC, r.id DESC LIMIT $7";
   std::vector<Value> params{k.suite, k.scenario, k.branch, k.device, k.cpuModel, excludeRun, static_cast<int64_t>(lastRuns),
-                            int64_t{baselinesOnly ? 1 : 0}};
+                            int64_t{baselinesOnly ? 1 : 0}, k.driverVersion, k.mesaVersion,
+                            int64_t{k.exact ? 1 : 0}};
   std::vector<Row> rows = mDb->query(picked, params);
   std::vector<HistoryEntry> out(rows.size());
   std::map<int64_t, HistoryEntry*> byId;
+  std::map<std::string, HistoryEntry*> byRun;
   for (size_t i = 0; i < rows.size(); ++i) {
     HistoryEntry& e = out[rows.size() - 1 - i];  // oldest first
     e.runId = rows[i].text(1);
@@ -211,6 +218,7 @@ std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, co
     e.start = rows[i].text(3);
     e.status = parseStatus(rows[i].text(4)).value_or(Status::Error);
     byId[rows[i].integer(0)] = &e;
+    byRun[e.runId] = &e;
   }
   if (rows.empty()) return out;
   // A run another shard completes between these reads may join the pick: its rows are left out.
@@ -221,14 +229,17 @@ std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, co
   // The picked scenarios' rows: by their ids on SQLite, where the pick costs more than a long IN
   // list; by the pick itself again on PostgreSQL, which plans a list of a thousand ids slowly
   // (store_bench: 120 ms against 46 ms for 1,000 runs).
-  std::vector<Value> scopeParams;
-  std::string scope;
+  std::vector<Value> scopeParams, runParams;
+  std::string scope, runScope;
   if (mDb->dialect() == Dialect::Postgres) {
     scope = " IN (SELECT sid FROM (" + picked + ") AS picked)";
-    scopeParams = params;
+    runScope = " IN (SELECT rid FROM (" + picked + ") AS picked)";
+    scopeParams = runParams = params;
   } else {
     for (const auto& [id, e] : byId) scopeParams.emplace_back(std::in_place_type<int64_t>, id);
     scope = " IN (" + placeholders(1, scopeParams.size()) + ")";
+    for (const auto& [id, e] : byRun) runParams.emplace_back(id);
+    runScope = " IN (" + placeholders(1, runParams.size()) + ")";
   }
   std::string metricSql = "SELECT scenario_id, metric, value, note, spread FROM metrics WHERE scenario_id" + scope;
   std::vector<Value> metricParams = scopeParams;
@@ -245,6 +256,8 @@ std::vector<HistoryEntry> Store::history(const SeriesKey& k, size_t lastRuns, co
   }
   for (const Row& p : mDb->query("SELECT scenario_id, pass_name, median_ms, samples_ms FROM passes WHERE scenario_id" + scope, scopeParams))
     if (HistoryEntry* e = entry(p.integer(0))) e->passes[p.text(1)] = PassStats{p.real(2), samplesFrom(p.text(3))};
+  for (const Row& w : mDb->query("SELECT run_id, workload, ms FROM workloads WHERE run_id" + runScope, runParams))
+    if (auto it = byRun.find(w.text(0)); it != byRun.end()) it->second->workloadMs[w.text(1)] = w.real(2);
   return out;
 }
 

@@ -19,6 +19,7 @@ void StoreSink::runFinish(const RunInfo& run) {
   if (!mErrors.empty()) return;  // incomplete: a run with scenarios missing is no baseline
   try {
     mStore.finishRun(run);
+    mFindings = mStore.analyseRun(run.id, mAnalysis);
   } catch (const std::exception& e) {
     mErrors.push_back(e.what());
   }

@@ -19,7 +19,12 @@ function(sb_store_tests target prefix)
 endfunction()
 
 # The tests reach the SQL layer (src/database.h) too, to check what the store wrote.
-add_executable(store_tests test_database.cpp test_store.cpp test_store_history.cpp test_backends.cpp)
+add_executable(store_tests test_database.cpp test_store.cpp test_store_history.cpp test_findings.cpp test_backends.cpp)
 target_include_directories(store_tests PRIVATE ../src)
 target_link_libraries(store_tests PRIVATE shadowbench::store PkgConfig::PQXX PkgConfig::SQLITE3 GTest::gtest_main)
 sb_store_tests(store_tests "store.")
+
+# The history analysis is pure computation: no backend, one listing.
+add_executable(analysis_tests test_change_points.cpp test_drift.cpp test_series_analysis.cpp)
+target_link_libraries(analysis_tests PRIVATE shadowbench::analysis GTest::gtest_main)
+gtest_discover_tests(analysis_tests TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

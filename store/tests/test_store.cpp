@@ -56,7 +56,7 @@ TEST_P(StoreTest, ARunIsIncompleteUntilFinishedAndOnlyThenInAHistory) {
   EXPECT_FALSE(stored->complete);
   EXPECT_EQ(stored->scenarios, 1);
   EXPECT_EQ(stored->runDir, "out/r1");
-  SeriesKey key{"smoke", "jitter-flicker", "main", run.device.name, run.cpuModel};
+  SeriesKey key{"smoke", "jitter-flicker", "main", run.device.name, run.cpuModel, "", ""};
   EXPECT_TRUE(store->history(key, 10).empty()) << "an incomplete run is never a baseline";
   run.end = "2026-12-01T00:10:00Z";
   run.exitCode = 1;
@@ -81,7 +81,7 @@ TEST_P(StoreTest, AScenarioKeepsItsMetricsNullsSpreadTimingsAndVerdicts) {
   store->addScenario("r1", s);
   run.exitCode = 1;
   store->finishRun(run);
-  std::vector<HistoryEntry> h = store->history({"smoke", "jitter-flicker", "", "", ""}, 10);
+  std::vector<HistoryEntry> h = store->history({"smoke", "jitter-flicker", "", "", "", "", ""}, 10);
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h[0].runId, "r1");
   EXPECT_EQ(h[0].status, Status::Fail);

@@ -31,7 +31,7 @@ class HistoryTest : public ::testing::TestWithParam<test::Backend> {
     return out;
   }
   std::unique_ptr<Store> store;
-  SeriesKey key{"smoke", "jitter-flicker", "main", "llvmpipe (LLVM 15.0.6, 256 bits)", "AMD EPYC 7B13"};
+  SeriesKey key{"smoke", "jitter-flicker", "main", "llvmpipe (LLVM 15.0.6, 256 bits)", "AMD EPYC 7B13", "", ""};
 };
 SB_STORE_BACKENDS(HistoryTest);
 

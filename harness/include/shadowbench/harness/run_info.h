@@ -6,6 +6,7 @@
 #include "shadowbench/harness/engines.h"
 
 #include <ctime>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct RunInfo {
   std::string cpuModel;
   std::string shard = "1/1";
   EngineDevice device;
+  // The machine workload's times (machine_workload.h), measured before the first scenario; the
+  // store keeps them so cost series can be read as ratios to them.
+  std::map<std::string, double> workloadMs;
   int exitCode = -1;            // -1 while the run goes on
   double reportSeconds = 0.0;   // spent writing the report files so far (all writes before this one)
 };

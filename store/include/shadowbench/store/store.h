@@ -4,6 +4,7 @@
 // interface. A run is `incomplete` from begin() until finish(); only complete runs make a history.
 #include "shadowbench/harness/run_info.h"
 #include "shadowbench/harness/scenario_result.h"
+#include "shadowbench/store/series_analysis.h"
 
 #include <cstdint>
 #include <memory>
@@ -18,7 +19,7 @@ class Database;
 
 // The store's schema version this build writes. A store with a higher one was written by a newer
 // shadowbench and is refused, never altered.
-constexpr int kStoreSchemaVersion = 1;
+constexpr int kStoreSchemaVersion = 2;
 
 // Anything the store cannot do (open, migrate, write), naming the store ("where") and what failed.
 struct StoreError : std::runtime_error {
@@ -33,14 +34,18 @@ struct StoredRun {
   int64_t scenarios = 0;
 };
 
-// Which series a history reads: one scenario on one branch, device and CPU model. An empty branch,
-// device or cpuModel matches any.
+// Which series a history reads: one scenario on one branch, device and CPU model, and for the
+// history analysis also one driver and Mesa version (a new one starts a new series rather than a
+// change point). An empty field other than suite and scenario matches any, unless `exact`.
 struct SeriesKey {
   std::string suite;
   std::string scenario;
   std::string branch;
   std::string device;
   std::string cpuModel;
+  std::string driverVersion;
+  std::string mesaVersion;
+  bool exact = false;  // empty fields match only empty ones: a run with no branch is a series of its own
 };
 
 // One complete run's values of a scenario, oldest first in a history.
@@ -52,6 +57,48 @@ struct HistoryEntry {
   MetricMap metrics;
   std::map<std::string, double> metricSpread;
   std::map<std::string, PassStats> passes;
+  std::map<std::string, double> workloadMs;  // the run's machine workload (harness/machine_workload.h)
+};
+
+// What the history analysis found in one series (docs/history.md).
+enum class FindingKind { Step, Drift };
+const char* toString(FindingKind k);
+
+struct Finding {
+  SeriesKey key;       // every field set
+  std::string series;  // a gated metric's key, pass_ms/<pass> or pass_ratio/<pass> (series.h)
+  FindingKind kind = FindingKind::Step;
+  std::string runId;       // a step: the first run after it; a drift: the first run it spans
+  std::string runStart;    // that run's start
+  std::string firstRunId;  // the runs the test compared, first and last
+  std::string lastRunId;
+  double before = 0.0, after = 0.0;  // a step: the means on either side; a drift: the line at its ends
+  double absolute = 0.0;             // after - before
+  std::optional<double> relative;    // absolute / |before|; none where before is 0
+  double pValue = 1.0;
+  std::optional<double> slopePerRun, relativeSlopePerRun;  // drifts only
+  std::string foundBy;  // the run whose recording found it
+  bool isNew = false;   // from analyseRun: no earlier analysis had found it (not stored)
+};
+
+// The history analysis's settings (docs/history.md): how many of a series' latest runs each
+// recorded run re-analyses, and the tests' own (series_analysis.h). The store's change-point level
+// is stricter than the library's per-series default: a nightly run adds a value to about 200
+// series, and at 0.00002 they raise about 0.04 false change points a run between them (0.0005
+// would raise one every other run), while a 20% step is still found within 5 runs in 96% of cases.
+constexpr double kStoreChangePointAlpha = 0.00002;
+struct AnalysisOptions {
+  AnalysisOptions() { series.changePoints.alpha = kStoreChangePointAlpha; }
+  size_t window = 60;
+  SeriesAnalysisOptions series;
+};
+
+struct FindingFilter {
+  std::string suite;         // empty: any
+  std::string scenarioGlob;  // fnmatch; empty: any
+  std::string seriesGlob;    // fnmatch; empty: any
+  std::string branch;        // empty: any
+  std::string after;         // a run id: only findings whose run started after that run's start
 };
 
 struct PruneOptions {
@@ -91,6 +138,18 @@ class Store {
   // hundred and more; reading them all from 1,000 runs takes a second); null reads every metric.
   std::vector<HistoryEntry> history(const SeriesKey& key, size_t lastRuns, const std::string& excludeRun = "",
                                     bool baselinesOnly = false, const std::vector<std::string>* metrics = nullptr) const;
+  // Analyses every series of every scenario of a complete run over the last `window` runs of the
+  // series (the run among them), and replaces what earlier analyses found inside that window: a
+  // step or drift is revised while it is recent and kept as found once it has left the window. One
+  // transaction per scenario. Returns what this analysis found.
+  std::vector<Finding> analyseRun(const std::string& runId, const AnalysisOptions& o = {});
+  // Stored findings, oldest run first.
+  std::vector<Finding> findings(const FindingFilter& f = {}) const;
+  // The metrics the scenario's own gates (not its controls') read in that run.
+  std::vector<std::string> gatedMetrics(const std::string& runId, const std::string& suite, const std::string& scenario) const;
+  // The series keys (exact) complete runs hold, matching the filter's suite, scenario and branch.
+  std::vector<SeriesKey> seriesKeys(const FindingFilter& f = {}) const;
+
   // The statuses of the scenarios stored for a run, "suite/scenario" -> status.
   std::map<std::string, Status> scenarioStatuses(const std::string& runId) const;
 

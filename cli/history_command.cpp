@@ -1,0 +1,161 @@
+// `shadowbench history`: the series a results store holds, with the steps and drifts the history
+// analysis found in them (docs/history.md); exit 1 when one is newer than a given run, so a CI step
+// can gate on it.
+#include "commands.h"
+#include "store_options.h"
+
+#include "shadowbench/store/series.h"
+#include "shadowbench/store/store.h"
+
+#include <fnmatch.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace sb::cli {
+
+namespace {
+
+struct HistoryOptions {
+  std::string store;
+  store::FindingFilter filter;
+  size_t runs = 20;
+  bool findingsOnly = false;
+  bool json = false;
+  bool reanalyse = false;
+  size_t window = store::AnalysisOptions{}.window;
+  double alpha = store::AnalysisOptions{}.series.changePoints.alpha;
+};
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string percent(const std::optional<double>& v) {
+  if (!v) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " (%+.1f%%)", *v * 100.0);
+  return buf;
+}
+
+std::string describe(const store::Finding& f) {
+  char p[32];
+  std::snprintf(p, sizeof p, "%.2g", f.pValue);
+  if (f.kind == store::FindingKind::Step)
+    return "step at run " + f.runId + " (" + f.runStart + "): " + number(f.before) + " -> " + number(f.after) + percent(f.relative) +
+           ", p = " + p + ", runs " + f.firstRunId + " .. " + f.lastRunId;
+  return "drift over runs " + f.runId + " .. " + f.lastRunId + ": " + number(*f.slopePerRun) + " per run" +
+         percent(f.relativeSlopePerRun) + ", " + number(f.before) + " -> " + number(f.after) + ", p = " + p;
+}
+
+std::string keyText(const store::SeriesKey& k) {
+  return k.suite + "/" + k.scenario + "  [" + (k.branch.empty() ? "-" : k.branch) + ", " + k.device + ", Mesa " +
+         (k.mesaVersion.empty() ? "-" : k.mesaVersion) + ", driver " + (k.driverVersion.empty() ? "-" : k.driverVersion) + ", " +
+         k.cpuModel + "]";
+}
+
+nlohmann::ordered_json findingsJson(const std::vector<store::Finding>& findings) {
+  using Json = nlohmann::ordered_json;
+  auto orNull = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
+  Json out = Json::array();
+  for (const store::Finding& f : findings)
+    out.push_back({{"suite", f.key.suite}, {"scenario", f.key.scenario}, {"branch", f.key.branch}, {"device", f.key.device},
+                   {"driver_version", f.key.driverVersion}, {"mesa_version", f.key.mesaVersion}, {"cpu_model", f.key.cpuModel},
+                   {"series", f.series}, {"kind", toString(f.kind)}, {"run", f.runId}, {"run_start", f.runStart},
+                   {"first_run", f.firstRunId}, {"last_run", f.lastRunId}, {"before", f.before}, {"after", f.after},
+                   {"absolute", f.absolute}, {"relative", orNull(f.relative)}, {"p_value", f.pValue},
+                   {"slope_per_run", orNull(f.slopePerRun)}, {"relative_slope_per_run", orNull(f.relativeSlopePerRun)},
+                   {"found_by", f.foundBy}});
+  return out;
+}
+
+// Every complete run analysed again, oldest first, with these settings (after an import, or to
+// try another window or level); the findings are rewritten.
+void reanalyse(store::Store& s, const store::AnalysisOptions& a) {
+  std::vector<store::StoredRun> runs = s.runs(1000000);
+  size_t n = 0;
+  for (auto it = runs.rbegin(); it != runs.rend(); ++it)
+    if (it->complete) s.analyseRun(it->info.id, a), ++n;
+  std::cout << "analysed " << n << " runs again\n";
+}
+
+int history(const HistoryOptions& o) {
+  std::unique_ptr<store::Store> s;
+  if (storeUri(o.store).empty()) {
+    std::cerr << "error: history: no store: give --store URI or set SHADOWBENCH_STORE\n";
+    return kExitBadInput;
+  }
+  if (!openNamedStore(o.store, s)) return kExitStoreError;
+  try {
+    if (o.reanalyse) {
+      store::AnalysisOptions a;
+      a.window = o.window;
+      a.series.changePoints.alpha = o.alpha;
+      reanalyse(*s, a);
+    }
+    std::vector<store::Finding> findings = s->findings(o.filter);
+    if (o.json) {
+      std::cout << findingsJson(findings).dump(2) << "\n";
+      return !o.filter.after.empty() && !findings.empty() ? kExitGateFailed : kExitOk;
+    }
+    std::map<std::string, std::vector<const store::Finding*>> byKey;
+    for (const store::Finding& f : findings) byKey[keyText(f.key) + "\t" + f.series].push_back(&f);
+    if (!o.findingsOnly) {
+      store::FindingFilter all = o.filter;
+      all.after.clear();
+      for (const store::SeriesKey& k : s->seriesKeys(all)) {
+        std::cout << keyText(k) << "\n";
+        std::vector<store::HistoryEntry> h = s->history(k, o.runs);
+        // The series the analysis reads (gated metrics and pass costs); with --metric, any metric.
+        std::vector<std::string> metrics;
+        if (!h.empty() && o.filter.seriesGlob.empty()) metrics = s->gatedMetrics(h.back().runId, k.suite, k.scenario);
+        else if (!h.empty())
+          for (const auto& [m, v] : h.back().metrics) metrics.push_back(m);
+        for (const auto& [series, points] : store::seriesFrom(h, metrics)) {
+          if (!o.filter.seriesGlob.empty() && fnmatch(o.filter.seriesGlob.c_str(), series.c_str(), 0) != 0) continue;
+          std::cout << "  " << series << ":";
+          for (const store::SeriesPoint& p : points) std::cout << " " << number(p.value);
+          std::cout << "\n";
+          for (const store::Finding* f : byKey[keyText(k) + "\t" + series]) std::cout << "    " << describe(*f) << "\n";
+        }
+      }
+    } else {
+      for (const auto& [key, fs] : byKey)
+        for (const store::Finding* f : fs) std::cout << key.substr(0, key.find('\t')) << "  " << fs.front()->series << "  " << describe(*f) << "\n";
+    }
+    std::cout << findings.size() << (findings.size() == 1 ? " finding" : " findings")
+              << (o.filter.after.empty() ? "" : " newer than run " + o.filter.after) << "\n";
+    return !o.filter.after.empty() && !findings.empty() ? kExitGateFailed : kExitOk;
+  } catch (const store::StoreError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitStoreError;
+  }
+}
+
+}  // namespace
+
+Command addHistoryCommand(CLI::App& app) {
+  auto o = std::make_shared<HistoryOptions>();
+  CLI::App* sub = app.add_subcommand("history", "The store's series with their change points and drifts; exit 1 with --after when one is newer");
+  sub->add_option("--store", o->store, "A SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE)");
+  sub->add_option("--suite", o->filter.suite, "Only this suite");
+  sub->add_option("--scenario", o->filter.scenarioGlob, "Only scenarios whose names match this glob");
+  sub->add_option("--metric", o->filter.seriesGlob, "Only series matching this glob (a metric key, pass_ms/<pass>, pass_ratio/<pass>)");
+  sub->add_option("--branch", o->filter.branch, "Only this branch");
+  sub->add_option("--after", o->filter.after, "Only findings newer than this run; exit 1 if there is one");
+  sub->add_option("--runs", o->runs, "How many of each series' latest values to print (default 20)")->check(CLI::Range(1, 100000));
+  sub->add_flag("--findings-only", o->findingsOnly, "Print the findings, not the series");
+  sub->add_flag("--json", o->json, "Print the findings as a JSON array (docs/history.md), not the series");
+  sub->add_flag("--reanalyse", o->reanalyse, "Analyse every complete run again first, oldest first, with --window and --alpha");
+  sub->add_option("--window", o->window, "With --reanalyse: runs per analysis window (default 60)")->check(CLI::Range(2, 100000));
+  sub->add_option("--alpha", o->alpha, "With --reanalyse: each change point's significance level (default 0.0005)")->check(CLI::Range(1e-12, 0.5));
+  return {sub, [o] { return history(*o); }};
+}
+
+}  // namespace sb::cli

@@ -1,0 +1,31 @@
+#include "shadowbench/store/series.h"
+
+#include "shadowbench/harness/machine_workload.h"
+#include "shadowbench/harness/statistics.h"
+
+namespace sb::store {
+
+std::string passSeries(const std::string& pass) { return "pass_ms/" + pass; }
+std::string passRatioSeries(const std::string& pass) { return "pass_ratio/" + pass; }
+
+std::map<std::string, std::vector<SeriesPoint>> seriesFrom(const std::vector<HistoryEntry>& history,
+                                                           const std::vector<std::string>& metrics) {
+  std::map<std::string, std::vector<SeriesPoint>> out;
+  for (const HistoryEntry& e : history) {
+    for (const std::string& m : metrics) {
+      if (m.rfind("pass_ms/", 0) == 0) continue;
+      auto it = e.metrics.find(m);
+      if (it != e.metrics.end() && it->second.value) out[m].push_back({e.runId, e.start, *it->second.value});
+    }
+    auto workload = e.workloadMs.find(kWorkloadRenderer);
+    for (const auto& [pass, p] : e.passes) {
+      const double ms = p.samplesMs.empty() ? p.medianMs : lowerQuartile(p.samplesMs);
+      out[passSeries(pass)].push_back({e.runId, e.start, ms});
+      if (workload != e.workloadMs.end() && workload->second > 0.0)
+        out[passRatioSeries(pass)].push_back({e.runId, e.start, ms / workload->second});
+    }
+  }
+  return out;
+}
+
+}  // namespace sb::store
