@@ -1,7 +1,8 @@
 // The store's costs at nightly scale: recording a nightly run (17 scenarios of 144 metrics, their
 // gates, controls, timings and counters, each scenario in its own transaction), reading one
 // scenario's history out of a store of 1,000 runs, and the size of a SQLite store holding a year of
-// nightly runs. Scenarios are generated with the shape real ones have (reports/tests' smoke report).
+// nightly runs; the history analysis a recorded run adds, and reading its findings. Scenarios are
+// generated with the shape real ones have (reports/tests' smoke report).
 #include "shadowbench/store/history_baseline.h"
 #include "shadowbench/store/store.h"
 
@@ -152,6 +153,61 @@ void BM_YearOfNightlyRuns(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_YearOfNightlyRuns)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The history analysis a recorded nightly run adds (docs/history.md): every series of its 17
+// scenarios (5 passes raw and against the machine workload: 170 series; the generated gates read a
+// metric the scenarios do not hold and a pass cost, which is the pass's series) over the
+// default window of 60 runs, findings replaced in one transaction per scenario. Analysing the same
+// run again replaces what it found, so each iteration does the whole work.
+void BM_AnalyseNightlyRun(benchmark::State& state) {
+  BenchStore b("analyse");
+  auto s = store::Store::open(b.uri);
+  std::mt19937 rng(7);
+  std::string last;
+  for (int n = 400000; n < 400060; ++n) {
+    RunInfo r = run(n);
+    r.workloadMs = {{"renderer", 2.0}, {"reference", 20.0}};
+    s->beginRun(r, "out/" + r.id);
+    for (int i = 0; i < kScenarios; ++i) s->addScenario(r.id, scenario(i, rng));
+    s->finishRun(r);
+    last = r.id;
+  }
+  size_t findings = 0;
+  for (auto _ : state) findings = s->analyseRun(last).size();
+  state.counters["series"] = kScenarios * 5 * 2;
+  state.counters["findings"] = static_cast<double>(findings);
+}
+BENCHMARK(BM_AnalyseNightlyRun)->Unit(benchmark::kMillisecond);
+
+// What `history --after` reads: every finding newer than a run, out of a store whose analysis
+// found them.
+void BM_ReadFindings(benchmark::State& state) {
+  BenchStore b("findings");
+  auto s = store::Store::open(b.uri);
+  std::mt19937 rng(11);
+  std::string first;
+  for (int n = 500000; n < 500060; ++n) {
+    RunInfo r = run(n);
+    r.workloadMs = {{"renderer", n >= 500030 ? 2.6 : 2.0}};  // a machine change half way: raw steps
+    s->beginRun(r, "out/" + r.id);
+    for (int i = 0; i < kScenarios; ++i) {
+      ScenarioResult sc = scenario(i, rng);
+      if (n >= 500030)
+        for (auto& [pass, p] : sc.passes)
+          for (double& ms : p.samplesMs) ms *= 1.3;
+      s->addScenario(r.id, sc);
+    }
+    s->finishRun(r);
+    s->analyseRun(r.id);
+    if (first.empty()) first = r.id;
+  }
+  store::FindingFilter f;
+  f.after = first;
+  size_t n = 0;
+  for (auto _ : state) n = s->findings(f).size();
+  state.counters["findings"] = static_cast<double>(n);
+}
+BENCHMARK(BM_ReadFindings)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
