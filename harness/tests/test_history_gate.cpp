@@ -89,6 +89,52 @@ TEST(HistoryGatePower, TheDefaultsCatchATwentyPercentSlowdownWithoutFalseAlarms)
   EXPECT_LE(p.falseAlarms, 0.01) << "suite-wide false alarms per healthy night";
 }
 
+// The whole nightly suite, each scenario with its own noise: the run-to-run log-sd of its
+// lower-quartile shadow-pass time, measured over 8 fresh `run suites/nightly.json` processes on
+// this machine at nightly's 64 timing frames, nothing else running (docs/harness.md). A night whose
+// shadow pass is 20% slower everywhere is caught when any of the 17 gates fails.
+constexpr std::pair<const char*, double> kNightlyLogSd[] = {
+    {"jitter-flicker-unjittered", 0.105}, {"jitter-flicker-reconstructed", 0.018}, {"translucency-layers", 0.029},
+    {"adaptive-rays", 0.052}, {"adaptive-fixed-1", 0.074}, {"adaptive-fixed-3", 0.046}, {"penumbra-overlap-two-lights", 0.057},
+    {"lights-spot", 0.039}, {"lights-point", 0.033}, {"lights-rect", 0.143}, {"alpha-foliage", 0.035},
+    {"self-shadowing-far", 0.048}, {"light-sweep", 0.074}, {"camera-dolly", 0.035}, {"sponza-sun", 0.024},
+    {"fox-walk", 0.028}, {"denoiser", 0.040}};
+
+TEST(HistoryGatePower, TheNightlySuiteCatchesATwentyPercentSlowdownAtItsMeasuredNoise) {
+  constexpr size_t kGates = std::size(kNightlyLogSd);
+  static_assert(kGates == kNightlyShadowGates);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  HistoryOptions o;
+  o.alpha = perGateAlpha(kDefaultFamilyAlpha, kGates);
+  o.minEffect = 0.10;
+  constexpr int kTrials = 2000;
+  std::vector<int> caughtBy(kGates, 0);
+  int caught = 0, alarms = 0;
+  for (int t = 0; t < kTrials; ++t) {
+    bool anySlow = false, anyHealthy = false;
+    for (size_t g = 0; g < kGates; ++g) {
+      const double sigma = kNightlyLogSd[g].second;
+      auto night = [&](double cost) { return cost * std::exp(sigma * unit(rng)); };
+      std::vector<double> history;
+      for (size_t i = 0; i < kDefaultBaselineRuns; ++i) history.push_back(night(4.0));
+      bool slow = compareWithHistory(history, night(4.0 * 1.2), o).verdict == Verdict::Fail;
+      caughtBy[g] += slow;
+      anySlow |= slow;
+      anyHealthy |= compareWithHistory(history, night(4.0), o).verdict == Verdict::Fail;
+    }
+    caught += anySlow;
+    alarms += anyHealthy;
+  }
+  for (size_t g = 0; g < kGates; ++g)
+    std::cout << kNightlyLogSd[g].first << ": log-sd " << kNightlyLogSd[g].second << ", its gate catches " << 100.0 * caughtBy[g] / kTrials
+              << "% of slowed nights\n";
+  std::cout << "the suite catches " << 100.0 * caught / kTrials << "% of slowed nights; false alarms on " << 100.0 * alarms / kTrials
+            << "% of healthy nights\n";
+  EXPECT_GE(static_cast<double>(caught) / kTrials, 0.9);
+  EXPECT_LE(static_cast<double>(alarms) / kTrials, 0.01);
+}
+
 TEST(HistoryGatePower, ATenNightHistoryIsTooShortForIt) {
   Power p = simulate(kMeasuredCv, 10, kNightlyShadowGates, kDefaultFamilyAlpha, 0.20, 2);
   EXPECT_LT(p.detected, 0.85) << "why the default history is 20 runs, not 10";
