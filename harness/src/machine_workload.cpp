@@ -12,13 +12,13 @@ namespace {
 
 // Frames: enough for the lower quartile to settle (docs/harness.md measured 3 to 5% run to run at
 // 32 to 64 frames), few enough to cost well under a second on lavapipe.
-constexpr uint32_t kWarmupFrames = 3;
-constexpr uint32_t kTimedFrames = 32;
+constexpr uint32_t kWarmupFrames = 4;
+constexpr uint32_t kTimedFrames = 64;
 constexpr int kEmbreeRepetitions = 7;
 
 constexpr const char* kSuite = R"({"name": "machine-workload", "scenarios": [{
   "name": "machine-workload", "description": "the fixed workload every run measures",
-  "resolution": [160, 90], "frames": 1, "warmup_frames": 0,
+  "resolution": [320, 180], "frames": 1, "warmup_frames": 0,
   "camera": {"eye": [0, 6, 6], "target": [0, 0, 0], "fov_y_deg": 50},
   "lights": [{"type": "directional", "direction": [0.3, -1, 0.2], "angular_diameter_deg": 3}],
   "geometry": [{"procedural": "straight_edge_blocker"}],
