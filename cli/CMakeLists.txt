@@ -17,10 +17,12 @@ add_executable(shadowbench
   merge_command.cpp
   embree_workload.cpp
   history_command.cpp
+  serve_command.cpp
+  upload_command.cpp
 )
 target_include_directories(shadowbench PRIVATE .)
 target_link_libraries(shadowbench PRIVATE shadowbench::reference shadowbench::renderer shadowbench::image shadowbench::harness
-  shadowbench::reports shadowbench::store shadowbench::scene shadowbench::vocabulary CLI11::CLI11)
+  shadowbench::reports shadowbench::store shadowbench::service shadowbench::scene shadowbench::vocabulary CLI11::CLI11 PkgConfig::HTTPLIB)
 target_compile_definitions(shadowbench PRIVATE SHADOWBENCH_VERSION="${PROJECT_VERSION}")
 # The binary sits at the top of the build folder: $BUILD_DIR/shadowbench.
 set_target_properties(shadowbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

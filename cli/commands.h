@@ -23,5 +23,7 @@ Command addCalibrateCommand(CLI::App& app);
 Command addStoreCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addHistoryCommand(CLI::App& app);
+Command addServeCommand(CLI::App& app);
+Command addUploadCommand(CLI::App& app);
 
 }  // namespace sb::cli

@@ -4,12 +4,11 @@
 #include "commands.h"
 #include "store_options.h"
 
+#include "shadowbench/service/api_json.h"
 #include "shadowbench/store/series.h"
 #include "shadowbench/store/store.h"
 
 #include <fnmatch.h>
-
-#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <iostream>
@@ -60,21 +59,6 @@ std::string keyText(const store::SeriesKey& k) {
          k.cpuModel + "]";
 }
 
-nlohmann::ordered_json findingsJson(const std::vector<store::Finding>& findings) {
-  using Json = nlohmann::ordered_json;
-  auto orNull = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
-  Json out = Json::array();
-  for (const store::Finding& f : findings)
-    out.push_back({{"suite", f.key.suite}, {"scenario", f.key.scenario}, {"branch", f.key.branch}, {"device", f.key.device},
-                   {"driver_version", f.key.driverVersion}, {"mesa_version", f.key.mesaVersion}, {"cpu_model", f.key.cpuModel},
-                   {"series", f.series}, {"kind", toString(f.kind)}, {"run", f.runId}, {"run_start", f.runStart},
-                   {"first_run", f.firstRunId}, {"last_run", f.lastRunId}, {"before", f.before}, {"after", f.after},
-                   {"absolute", f.absolute}, {"relative", orNull(f.relative)}, {"p_value", f.pValue},
-                   {"slope_per_run", orNull(f.slopePerRun)}, {"relative_slope_per_run", orNull(f.relativeSlopePerRun)},
-                   {"found_by", f.foundBy}});
-  return out;
-}
-
 // Every complete run analysed again, oldest first, with these settings (after an import, or to
 // try another window or level); the findings are rewritten.
 void reanalyse(store::Store& s, const store::AnalysisOptions& a) {
@@ -101,7 +85,7 @@ int history(const HistoryOptions& o) {
     }
     std::vector<store::Finding> findings = s->findings(o.filter);
     if (o.json) {
-      std::cout << findingsJson(findings).dump(2) << "\n";
+      std::cout << service::findingsJson(findings).dump(2) << "\n";
       return !o.filter.after.empty() && !findings.empty() ? kExitGateFailed : kExitOk;
     }
     std::map<std::string, std::vector<const store::Finding*>> byKey;

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   commands.push_back(sb::cli::addStoreCommand(app));
   commands.push_back(sb::cli::addMergeCommand(app));
   commands.push_back(sb::cli::addHistoryCommand(app));
+  commands.push_back(sb::cli::addServeCommand(app));
+  commands.push_back(sb::cli::addUploadCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -172,9 +172,21 @@ ScenarioResult scenarioFrom(const Json& s, const Reader& r, const std::string& a
 
 }  // namespace
 
-ReadReport readReport(const std::filesystem::path& path) {
-  Reader r{path.string()};
-  const Json j = readJsonObjectFile(path, "a report");
+ReadReport readReport(const std::filesystem::path& path) { return readReportJson(readJsonObjectFile(path, "a report"), path.string()); }
+
+ReadReport readReportText(const std::string& text, const std::string& name) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {
+    throw InputError(name, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw InputError(name, "", "expected a report object");
+  return readReportJson(j, name);
+}
+
+ReadReport readReportJson(const nlohmann::ordered_json& j, const std::string& name) {
+  Reader r{name};
   const Json& version = r.get(j, "schema_version", "", Json::value_t::number_unsigned, "an integer");
   if (version.get<int>() != kReportSchemaVersion) throw InputError(r.file, "schema_version", "unsupported version " + version.dump());
   ReadReport out;

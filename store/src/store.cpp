@@ -268,6 +268,27 @@ std::map<std::string, Status> Store::scenarioStatuses(const std::string& runId) 
   return out;
 }
 
+void Store::addArtefact(const std::string& runId, const std::string& path, const std::string& bytes) {
+  try {
+    mDb->exec("INSERT INTO artefacts (run_id, path, content) VALUES ($1, $2, $3)", {runId, path, Blob{{bytes.begin(), bytes.end()}}});
+  } catch (const DatabaseError& e) {
+    throw StoreError("keeping " + path + " of run " + runId + ": " + e.what());
+  }
+}
+
+std::optional<std::string> Store::artefact(const std::string& runId, const std::string& path) const {
+  std::vector<Row> rows = mDb->query("SELECT content FROM artefacts WHERE run_id = $1 AND path = $2", {runId, path});
+  if (rows.empty() || rows[0].isNull(0)) return std::nullopt;
+  const Blob& b = rows[0].blob(0);
+  return std::string(b.bytes.begin(), b.bytes.end());
+}
+
+std::vector<std::string> Store::artefactPaths(const std::string& runId) const {
+  std::vector<std::string> out;
+  for (const Row& r : mDb->query("SELECT path FROM artefacts WHERE run_id = $1 ORDER BY path", {runId})) out.push_back(r.text(0));
+  return out;
+}
+
 size_t Store::prune(const PruneOptions& o) {
   try {
     Transaction t(*mDb);

@@ -15,13 +15,18 @@ function(sb_store_tests target prefix)
     PROPERTIES LABELS unit)
   gtest_discover_tests(${target} TEST_PREFIX "${prefix}" TEST_FILTER "*postgres*" DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS postgres FIXTURES_REQUIRED postgres
-               ENVIRONMENT "SHADOWBENCH_TEST_POSTGRES_URI_FILE=${SB_POSTGRES_DIR}/uri")
+               ENVIRONMENT "SHADOWBENCH_TEST_POSTGRES_URI_FILE=${CMAKE_BINARY_DIR}/postgres/uri")
 endfunction()
 
 # The tests reach the SQL layer (src/database.h) too, to check what the store wrote.
-add_executable(store_tests test_database.cpp test_store.cpp test_store_history.cpp test_findings.cpp test_backends.cpp)
+# The two backends as a library, for the service's tests too (test_backends.h).
+add_library(store_test_backends STATIC test_backends.cpp)
+target_include_directories(store_test_backends PUBLIC .)
+target_link_libraries(store_test_backends PUBLIC GTest::gtest PRIVATE PkgConfig::PQXX)
+
+add_executable(store_tests test_database.cpp test_store.cpp test_store_history.cpp test_findings.cpp)
 target_include_directories(store_tests PRIVATE ../src)
-target_link_libraries(store_tests PRIVATE shadowbench::store PkgConfig::PQXX PkgConfig::SQLITE3 GTest::gtest_main)
+target_link_libraries(store_tests PRIVATE shadowbench::store store_test_backends PkgConfig::PQXX PkgConfig::SQLITE3 GTest::gtest_main)
 sb_store_tests(store_tests "store.")
 
 # The history analysis is pure computation: no backend, one listing.

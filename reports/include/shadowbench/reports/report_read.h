@@ -15,5 +15,8 @@ struct ReadReport {
 };
 
 ReadReport readReport(const std::filesystem::path& file);
+// The same from a report's text (an upload); `name` names it in errors.
+ReadReport readReportText(const std::string& text, const std::string& name);
+ReadReport readReportJson(const nlohmann::ordered_json& report, const std::string& name);
 
 }  // namespace sb

@@ -153,6 +153,12 @@ class Store {
   // The statuses of the scenarios stored for a run, "suite/scenario" -> status.
   std::map<std::string, Status> scenarioStatuses(const std::string& runId) const;
 
+  // A file of the run's folder kept in the store (a run fed over the network: report.html, previews),
+  // by its path relative to the folder. The same path twice is refused.
+  void addArtefact(const std::string& runId, const std::string& path, const std::string& bytes);
+  std::optional<std::string> artefact(const std::string& runId, const std::string& path) const;
+  std::vector<std::string> artefactPaths(const std::string& runId) const;
+
   // Deletes runs (and all they hold) that neither bound keeps; returns how many went.
   size_t prune(const PruneOptions& o);
   void recordBlessing(const Blessing& b);

@@ -1,0 +1,73 @@
+#include "shadowbench/service/api_json.h"
+
+namespace sb::service {
+
+namespace {
+
+Json orNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+Json orNull(const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); }
+
+Json keyJson(const store::SeriesKey& k) {
+  return {{"suite", k.suite},           {"scenario", k.scenario},        {"branch", k.branch}, {"device", k.device},
+          {"driver_version", k.driverVersion}, {"mesa_version", k.mesaVersion}, {"cpu_model", k.cpuModel}};
+}
+
+}  // namespace
+
+Json runJson(const store::StoredRun& r) {
+  const RunInfo& i = r.info;
+  return {{"id", i.id},
+          {"group", i.group},
+          {"complete", r.complete},
+          {"suites", i.suites},
+          {"suite_hash", i.suiteHash},
+          {"start", i.start},
+          {"end", orNull(i.end)},
+          {"commit", orNull(i.commit)},
+          {"branch", orNull(i.branch)},
+          {"host", i.host},
+          {"cpu_model", i.cpuModel},
+          {"shard", i.shard},
+          {"device", {{"name", i.device.name}, {"driver", i.device.driver}, {"driver_version", i.device.driverVersion},
+                      {"mesa_version", i.device.mesaVersion}}},
+          {"exit_code", r.complete ? Json(i.exitCode) : Json(nullptr)},
+          {"scenarios", r.scenarios}};
+}
+
+Json findingJson(const store::Finding& f) {
+  Json j = keyJson(f.key);
+  j.update(Json{{"series", f.series},
+                {"kind", toString(f.kind)},
+                {"run", f.runId},
+                {"run_start", f.runStart},
+                {"first_run", f.firstRunId},
+                {"last_run", f.lastRunId},
+                {"before", f.before},
+                {"after", f.after},
+                {"absolute", f.absolute},
+                {"relative", orNull(f.relative)},
+                {"p_value", f.pValue},
+                {"slope_per_run", orNull(f.slopePerRun)},
+                {"relative_slope_per_run", orNull(f.relativeSlopePerRun)},
+                {"found_by", f.foundBy}});
+  return j;
+}
+
+Json findingsJson(const std::vector<store::Finding>& findings) {
+  Json out = Json::array();
+  for (const store::Finding& f : findings) out.push_back(findingJson(f));
+  return out;
+}
+
+Json seriesJson(const store::SeriesKey& k, const std::string& series, const std::vector<store::SeriesPoint>& points,
+                const std::vector<store::Finding>& findings) {
+  Json j = keyJson(k);
+  j["series"] = series;
+  Json values = Json::array();
+  for (const store::SeriesPoint& p : points) values.push_back({{"run", p.runId}, {"start", p.start}, {"value", p.value}});
+  j["points"] = values;
+  j["findings"] = findingsJson(findings);
+  return j;
+}
+
+}  // namespace sb::service
