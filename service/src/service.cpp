@@ -31,6 +31,16 @@ std::string param(const httplib::Request& req, const char* name) { return req.ha
 
 bool matches(const std::string& glob, const std::string& s) { return glob.empty() || fnmatch(glob.c_str(), s.c_str(), 0) == 0; }
 
+// The query parameters /api/series and /api/changes share.
+store::FindingFilter filterFrom(const httplib::Request& req) {
+  store::FindingFilter f;
+  f.suite = param(req, "suite");
+  f.scenarioGlob = param(req, "scenario");
+  f.seriesGlob = param(req, "metric");
+  f.branch = param(req, "branch");
+  return f;
+}
+
 }  // namespace
 
 bool isLoopback(const std::string& host) { return host == "127.0.0.1" || host == "::1" || host == "localhost" || host.rfind("127.", 0) == 0; }
@@ -102,11 +112,7 @@ struct Service::Impl {
   }
 
   Reply series(const httplib::Request& req) {
-    store::FindingFilter f;
-    f.suite = param(req, "suite");
-    f.scenarioGlob = param(req, "scenario");
-    f.seriesGlob = param(req, "metric");
-    f.branch = param(req, "branch");
+    const store::FindingFilter f = filterFrom(req);
     const std::string device = param(req, "device");
     size_t runs = 1000;
     if (req.has_param("runs")) runs = std::clamp<size_t>(std::strtoul(param(req, "runs").c_str(), nullptr, 10), 1, 100000);
@@ -136,11 +142,7 @@ struct Service::Impl {
   }
 
   Reply changes(const httplib::Request& req) {
-    store::FindingFilter f;
-    f.suite = param(req, "suite");
-    f.scenarioGlob = param(req, "scenario");
-    f.seriesGlob = param(req, "metric");
-    f.branch = param(req, "branch");
+    store::FindingFilter f = filterFrom(req);
     f.after = param(req, "after");
     if (!f.after.empty() && !store.run(f.after)) return errorReply(404, "after: no run " + f.after);
     return {200, findingsJson(store.findings(f)).dump()};
