@@ -8,8 +8,9 @@
 # by up to 30% between fresh processes, docs/history.md.) The history analysis (docs/history.md) must
 # find one step, at run 6, on that
 # scenario's pass_ms/shadows (and its ratio to the machine workload, pass_ratio/shadows), and no
-# change point or drift in any other scenario or any gated metric (the slowed scenario's other pass
-# times may move too, see below); `history --after RUN5` exits 1 on it, and the shadow series have
+# change point or drift on any gated metric or on another scenario's costs against the machine
+# workload (raw costs may move with the machine, and the slowed scenario's other passes with it,
+# see below); `history --after RUN5` exits 1 on it, and the shadow series have
 # nothing newer than run 6.
 # Usage: store_history_e2e.sh SHADOWBENCH ROOT WORK sqlite|postgres [URI_FILE]
 set -euo pipefail
@@ -95,12 +96,18 @@ want = {("translucency-layers", "pass_ms/shadows", "step", run6), ("translucency
 assert want <= got, got
 shadows = [f for f in findings if f["series"].endswith("/shadows")]
 assert len(shadows) == 2 and all(f["relative"] > 1.0 for f in shadows), "the shadow pass is several times slower"
-# Nothing anywhere else: no other scenario, no gated metric. The slowed scenario's other passes may
-# move with it: after a shadow pass four times longer, lavapipe ran the next frame's G-buffer and
-# TLAS passes 20 to 30% faster in some runs (a real change of what is measured, which the analysis
-# rightly reports, as a step at run 7 or, over ten runs, a drift), so they are allowed there.
+# Nothing else moved but the machine. No gated metric anywhere, and no cost against the machine
+# workload (pass_ratio/*) outside the slowed scenario. Raw pass times (pass_ms/*) of the other
+# scenarios may step: this VM's speed shifts between processes (in one CI run every other
+# scenario's G-buffer pass got 40 to 70% slower from run 7), and that is what the ratio series are
+# for (their ratios did not move). The slowed scenario's other passes may move with it: after a
+# shadow pass four times longer, lavapipe ran its G-buffer and TLAS passes 20 to 30% faster in some
+# runs, a real change of what is measured.
 for f in findings:
-    assert f["scenario"] == "translucency-layers" and f["series"].startswith("pass_"), f
+    if f["scenario"] == "translucency-layers":
+        assert f["series"].startswith("pass_"), f
+    else:
+        assert f["series"].startswith("pass_ms/"), f
 PY
 grep -q "pass_ms/shadows:" "$work/history.txt"
 echo "store history e2e ($backend): ok"
