@@ -131,10 +131,7 @@ struct Service::Impl {
         if (!matches(f.seriesGlob, name)) continue;
         std::vector<store::Finding> mine;
         for (const store::Finding& x : findings)
-          if (x.series == name && x.key.suite == k.suite && x.key.scenario == k.scenario && x.key.branch == k.branch &&
-              x.key.device == k.device && x.key.cpuModel == k.cpuModel && x.key.driverVersion == k.driverVersion &&
-              x.key.mesaVersion == k.mesaVersion)
-            mine.push_back(x);
+          if (x.series == name && x.key == k) mine.push_back(x);
         out.push_back(seriesJson(k, name, points, mine));
       }
     }

@@ -4,6 +4,12 @@
 
 namespace sb::store {
 
+std::string placeholders(size_t first, size_t n) {
+  std::string s;
+  for (size_t k = 0; k < n; ++k) s += (k ? ", $" : "$") + std::to_string(first + k);
+  return s;
+}
+
 namespace {
 
 [[noreturn]] void wrongType(size_t i, const char* wanted) {

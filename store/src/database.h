@@ -38,6 +38,9 @@ struct Row {
 
 enum class Dialect { Sqlite, Postgres };
 
+// "$first, $first+1, ...": n numbered parameters for an IN list.
+std::string placeholders(size_t first, size_t n);
+
 // A statement as an error message quotes it: its first 200 characters.
 std::string sqlExcerpt(const std::string& sql);
 

@@ -18,12 +18,6 @@ namespace {
 
 Value optionalValue(const std::optional<double>& v) { return v && std::isfinite(*v) ? Value(*v) : Value(std::monostate{}); }
 
-std::string placeholdersFrom(size_t first, size_t n) {
-  std::string s;
-  for (size_t k = 0; k < n; ++k) s += (k ? ", $" : "$") + std::to_string(first + k);
-  return s;
-}
-
 std::optional<double> finite(double v) { return std::isfinite(v) ? std::optional<double>(v) : std::nullopt; }
 
 bool matches(const std::string& glob, const std::string& s) { return glob.empty() || fnmatch(glob.c_str(), s.c_str(), 0) == 0; }
@@ -65,8 +59,8 @@ std::vector<Finding> Store::analyseRun(const std::string& runId, const AnalysisO
         for (const Row& r : mDb->query(std::string("SELECT kind, run_id FROM findings WHERE ") + kSeriesWhere, keyValues(key, series)))
           before.emplace(r.text(0), r.text(0) == "drift" ? "" : r.text(1));  // a drift's first run moves with the window
         std::vector<Value> del = keyValues(key, series);
-        const std::string steps = placeholdersFrom(del.size() + 1, stepRuns.size());
-        const std::string ends = placeholdersFrom(del.size() + 1 + stepRuns.size(), windowRuns.size());
+        const std::string steps = placeholders(del.size() + 1, stepRuns.size());
+        const std::string ends = placeholders(del.size() + 1 + stepRuns.size(), windowRuns.size());
         del.insert(del.end(), stepRuns.begin(), stepRuns.end());
         del.insert(del.end(), windowRuns.begin(), windowRuns.end());
         mDb->exec(std::string("DELETE FROM findings WHERE ") + kSeriesWhere + " AND ((kind = 'step' AND run_id IN (" +

@@ -90,11 +90,6 @@ StoredRun runFrom(const Row& row) {
   return out;
 }
 
-std::string placeholders(size_t first, size_t n) {
-  std::string s;
-  for (size_t k = 0; k < n; ++k) s += (k ? ", $" : "$") + std::to_string(first + k);
-  return s;
-}
 
 }  // namespace
 

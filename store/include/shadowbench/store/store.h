@@ -46,6 +46,7 @@ struct SeriesKey {
   std::string driverVersion;
   std::string mesaVersion;
   bool exact = false;  // empty fields match only empty ones: a run with no branch is a series of its own
+  bool operator==(const SeriesKey&) const = default;
 };
 
 // One complete run's values of a scenario, oldest first in a history.
