@@ -3,4 +3,5 @@ add_executable(harness_tests test_statistics.cpp test_metrics.cpp test_runner.cp
 target_link_libraries(harness_tests PRIVATE shadowbench::harness GTest::gtest_main OpenImageIO::OpenImageIO)
 gtest_discover_tests(harness_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Suites parsed by the tests resolve their (procedural) assets inside a folder named `suites`.
-target_compile_definitions(harness_tests PRIVATE SCENE_TEST_SUITES="${SHADOWBENCH_SOURCE_DIR}/scene/tests/data/suites")
+target_compile_definitions(harness_tests PRIVATE SCENE_TEST_SUITES="${SHADOWBENCH_SOURCE_DIR}/scene/tests/data/suites"
+  SHADOWBENCH_SUITES="${SHADOWBENCH_SOURCE_DIR}/suites")

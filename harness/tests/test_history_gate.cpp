@@ -3,9 +3,15 @@
 // and the choice they led to are in docs/harness.md, "Cost gates from history").
 #include "shadowbench/harness/history_gate.h"
 
+#include "shadowbench/harness/gates.h"
+#include "shadowbench/scene/suite_parser.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <set>
 #include <random>
 
 namespace sb {
@@ -50,7 +56,7 @@ TEST(HistoryGate, FailsOnlyWhenBothLargeAndOutsideTheSpread) {
 // 4.5%; at 16 frames 5.5% and 16.9%). A history of `runs` healthy nights, then one night, healthy or
 // 20% slower.
 constexpr double kMeasuredCv = 0.031;
-constexpr size_t kNightlyShadowGates = 17;  // nightly's cost_gates: the shadow pass of each scenario
+size_t nightlyGateCount();  // every cost gate of nightly.json, each pass of each scenario: the Šidák split
 struct Power {
   double detected = 0.0;      // share of slowed nights whose gate fails
   double falseAlarms = 0.0;   // share of healthy nights on which any of the suite's gates fails
@@ -82,61 +88,136 @@ Power simulate(double cv, size_t runs, size_t gates, double familyAlpha, double 
   return {static_cast<double>(detected) / kTrials, static_cast<double>(alarms) / kTrials};
 }
 
-TEST(HistoryGatePower, TheDefaultsCatchATwentyPercentSlowdownWithoutFalseAlarms) {
-  Power p = simulate(kMeasuredCv, kDefaultBaselineRuns, kNightlyShadowGates, kDefaultFamilyAlpha, 0.20, 1);
-  EXPECT_GE(p.detected, 0.9) << "detection of a 20% slowdown";
+// One scenario's shadow pass 20% slower, caught by that scenario's gate alone. The Šidák split over
+// every cost gate makes each stricter: with the shadow pass's 17 gates alone it is caught on at
+// least 9 nights in 10; gating the other passes too (69 gates) lowers that, the price of guarding
+// them (docs/harness.md gives both figures). A slowdown of every scenario's shadow pass is still
+// caught on every night (the next tests).
+TEST(HistoryGatePower, GatingEveryPassCostsOneScenariosShadowGateSomePower) {
+  constexpr size_t kShadowGates = 17;
+  Power alone = simulate(kMeasuredCv, kDefaultBaselineRuns, kShadowGates, kDefaultFamilyAlpha, 0.20, 1);
+  Power all = simulate(kMeasuredCv, kDefaultBaselineRuns, nightlyGateCount(), kDefaultFamilyAlpha, 0.20, 1);
+  std::cout << "one gate at " << 100 * kMeasuredCv << "% noise catches a 20% slowdown on " << 100 * alone.detected << "% of nights among "
+            << kShadowGates << " gates, " << 100 * all.detected << "% among " << nightlyGateCount() << "\n";
+  EXPECT_GE(alone.detected, 0.9);
+  EXPECT_LT(all.detected, alone.detected);
   // No alarm in 20 unchanged nights: with a rate f per night, P(none in 20) = (1 - f)^20, 0.9 at f = 0.005.
-  EXPECT_LE(p.falseAlarms, 0.01) << "suite-wide false alarms per healthy night";
+  EXPECT_LE(alone.falseAlarms, 0.01) << "suite-wide false alarms per healthy night";
+  EXPECT_LE(all.falseAlarms, 0.01) << "suite-wide false alarms per healthy night";
 }
 
-// The whole nightly suite, each scenario with its own noise: the run-to-run log-sd of its
-// lower-quartile shadow-pass time, measured over 8 fresh `run suites/nightly.json` processes on
-// this machine at nightly's 64 timing frames, nothing else running (docs/harness.md). A night whose
-// shadow pass is 20% slower everywhere is caught when any of the 17 gates fails.
-constexpr std::pair<const char*, double> kNightlyLogSd[] = {
-    {"jitter-flicker-unjittered", 0.105}, {"jitter-flicker-reconstructed", 0.018}, {"translucency-layers", 0.029},
-    {"adaptive-rays", 0.052}, {"adaptive-fixed-1", 0.074}, {"adaptive-fixed-3", 0.046}, {"penumbra-overlap-two-lights", 0.057},
-    {"lights-spot", 0.039}, {"lights-point", 0.033}, {"lights-rect", 0.143}, {"alpha-foliage", 0.035},
-    {"self-shadowing-far", 0.048}, {"light-sweep", 0.074}, {"camera-dolly", 0.035}, {"sponza-sun", 0.024},
-    {"fox-walk", 0.028}, {"denoiser", 0.040}};
+// The whole nightly suite, each gate with its own noise: the run-to-run log-sd of the lower-quartile
+// time of each pass nightly gates, measured over 8 fresh `run suites/nightly.json` processes on this
+// machine at nightly's 64 timing frames, nothing else running (docs/harness.md). The shadow pass is
+// the one the suite must guard to 20%; the other passes are as noisy as 12-57% here (the G-buffer
+// of sponza-sun most), so each pass's gates catch what that noise allows, and the table says what.
+struct GateNoise {
+  const char* scenario;
+  double logSd;
+};
+struct PassGates {
+  const char* pass;
+  double threshold;  // nightly.json's minimum change for the pass
+  double slowdown;   // the slowdown the pass's gates, together, catch in at least 9 of 10 nights
+  std::vector<GateNoise> gates;
+};
+const std::vector<PassGates>& nightlyCostGates() {
+  static const std::vector<PassGates> t = {
+      {"shadows", 0.10, 0.20,
+       {{"jitter-flicker-unjittered", 0.105}, {"jitter-flicker-reconstructed", 0.018}, {"translucency-layers", 0.029},
+        {"adaptive-rays", 0.052}, {"adaptive-fixed-1", 0.073}, {"adaptive-fixed-3", 0.046}, {"penumbra-overlap-two-lights", 0.057},
+        {"lights-spot", 0.039}, {"lights-point", 0.032}, {"lights-rect", 0.143}, {"alpha-foliage", 0.035},
+        {"self-shadowing-far", 0.048}, {"light-sweep", 0.074}, {"camera-dolly", 0.035}, {"sponza-sun", 0.024},
+        {"fox-walk", 0.029}, {"denoiser", 0.039}}},
+      {"gbuffer", 0.25, 0.50,
+       {{"jitter-flicker-unjittered", 0.136}, {"jitter-flicker-reconstructed", 0.128}, {"translucency-layers", 0.217},
+        {"adaptive-rays", 0.064}, {"adaptive-fixed-1", 0.230}, {"adaptive-fixed-3", 0.068}, {"penumbra-overlap-two-lights", 0.062},
+        {"lights-spot", 0.156}, {"lights-point", 0.121}, {"lights-rect", 0.211}, {"alpha-foliage", 0.146},
+        {"self-shadowing-far", 0.078}, {"light-sweep", 0.264}, {"camera-dolly", 0.088}, {"sponza-sun", 0.488},
+        {"fox-walk", 0.152}, {"denoiser", 0.137}}},
+      {"gbuffer_unjittered", 0.25, 0.50,
+       {{"jitter-flicker-unjittered", 0.181}, {"translucency-layers", 0.262}, {"adaptive-rays", 0.094},
+        {"adaptive-fixed-1", 0.230}, {"adaptive-fixed-3", 0.044}, {"penumbra-overlap-two-lights", 0.047},
+        {"lights-spot", 0.206}, {"lights-point", 0.116}, {"lights-rect", 0.263}, {"alpha-foliage", 0.166},
+        {"self-shadowing-far", 0.074}, {"light-sweep", 0.295}, {"camera-dolly", 0.095}, {"sponza-sun", 0.571},
+        {"fox-walk", 0.223}, {"denoiser", 0.155}}},
+      {"tlas", 0.25, 1.00,
+       {{"jitter-flicker-unjittered", 0.229}, {"jitter-flicker-reconstructed", 0.127}, {"translucency-layers", 0.211},
+        {"adaptive-rays", 0.165}, {"adaptive-fixed-1", 0.163}, {"adaptive-fixed-3", 0.184}, {"penumbra-overlap-two-lights", 0.166},
+        {"lights-spot", 0.143}, {"lights-point", 0.153}, {"lights-rect", 0.257}, {"alpha-foliage", 0.231},
+        {"self-shadowing-far", 0.140}, {"light-sweep", 0.262}, {"camera-dolly", 0.123}, {"sponza-sun", 0.138},
+        {"fox-walk", 0.150}, {"denoiser", 0.213}}},
+      // Only fox-walk deforms its mesh, so only its frames refit a BLAS.
+      {"blas", 0.25, 3.00, {{"fox-walk", 0.169}}},
+      {"denoise", 0.10, 0.50, {{"denoiser", 0.054}}},
+  };
+  return t;
+}
 
-TEST(HistoryGatePower, TheNightlySuiteCatchesATwentyPercentSlowdownAtItsMeasuredNoise) {
-  constexpr size_t kGates = std::size(kNightlyLogSd);
-  static_assert(kGates == kNightlyShadowGates);
+size_t nightlyGateCount() {
+  size_t n = 0;
+  for (const PassGates& p : nightlyCostGates()) n += p.gates.size();
+  return n;
+}
+
+TEST(HistoryGatePower, TheTableIsNightlysCostGates) {
+  std::set<std::pair<std::string, std::string>> table, suite;
+  for (const PassGates& p : nightlyCostGates())
+    for (const GateNoise& g : p.gates) table.insert({g.scenario, p.pass});
+  Suite nightly = loadSuite(SHADOWBENCH_SUITES "/nightly.json");
+  for (const Scenario& s : nightly.scenarios)
+    for (const GateSpec& g : s.gates) {
+      if (g.metric != "pass_ms" || g.comparison != Comparison::Baseline) continue;
+      suite.insert({s.name, g.pass});
+      const auto p = std::find_if(nightlyCostGates().begin(), nightlyCostGates().end(), [&](const PassGates& x) { return x.pass == g.pass; });
+      ASSERT_NE(p, nightlyCostGates().end()) << s.name << " gates pass " << g.pass;
+      EXPECT_EQ(g.threshold, p->threshold) << s.name << " " << g.name;
+    }
+  EXPECT_EQ(table, suite) << "a gate added to nightly.json needs its measured noise here, and one removed must leave";
+  EXPECT_EQ(costGateCount({nightly}), nightlyGateCount());
+}
+
+// One night on which a pass is `slowdown` slower in every scenario that runs it (a slower shader or
+// build is slower everywhere), and one healthy night; every gate with its own history.
+TEST(HistoryGatePower, EachPassIsGuardedToItsSlowdownWithoutFalseAlarms) {
+  const size_t gates = nightlyGateCount();
   std::mt19937_64 rng(3);
   std::normal_distribution<double> unit(0.0, 1.0);
   HistoryOptions o;
-  o.alpha = perGateAlpha(kDefaultFamilyAlpha, kGates);
-  o.minEffect = 0.10;
+  o.alpha = perGateAlpha(kDefaultFamilyAlpha, gates);
   constexpr int kTrials = 2000;
-  std::vector<int> caughtBy(kGates, 0);
-  int caught = 0, alarms = 0;
-  for (int t = 0; t < kTrials; ++t) {
-    bool anySlow = false, anyHealthy = false;
-    for (size_t g = 0; g < kGates; ++g) {
-      const double sigma = kNightlyLogSd[g].second;
-      auto night = [&](double cost) { return cost * std::exp(sigma * unit(rng)); };
-      std::vector<double> history;
-      for (size_t i = 0; i < kDefaultBaselineRuns; ++i) history.push_back(night(4.0));
-      bool slow = compareWithHistory(history, night(4.0 * 1.2), o).verdict == Verdict::Fail;
-      caughtBy[g] += slow;
-      anySlow |= slow;
-      anyHealthy |= compareWithHistory(history, night(4.0), o).verdict == Verdict::Fail;
+  auto fails = [&](double sigma, double threshold, double slowdown) {
+    auto night = [&](double cost) { return cost * std::exp(sigma * unit(rng)); };
+    std::vector<double> history;
+    for (size_t i = 0; i < kDefaultBaselineRuns; ++i) history.push_back(night(4.0));
+    HistoryOptions g = o;
+    g.minEffect = threshold;
+    return compareWithHistory(history, night(4.0 * (1.0 + slowdown)), g).verdict == Verdict::Fail;
+  };
+  for (const PassGates& p : nightlyCostGates()) {
+    int caught = 0;
+    for (int t = 0; t < kTrials; ++t) {
+      bool any = false;
+      for (const GateNoise& g : p.gates) any |= fails(g.logSd, p.threshold, p.slowdown);
+      caught += any;
     }
-    caught += anySlow;
-    alarms += anyHealthy;
+    std::cout << p.pass << ": " << p.gates.size() << " gates catch a " << 100.0 * p.slowdown << "% slowdown in " << 100.0 * caught / kTrials
+              << "% of nights\n";
+    EXPECT_GE(static_cast<double>(caught) / kTrials, 0.9) << p.pass;
   }
-  for (size_t g = 0; g < kGates; ++g)
-    std::cout << kNightlyLogSd[g].first << ": log-sd " << kNightlyLogSd[g].second << ", its gate catches " << 100.0 * caughtBy[g] / kTrials
-              << "% of slowed nights\n";
-  std::cout << "the suite catches " << 100.0 * caught / kTrials << "% of slowed nights; false alarms on " << 100.0 * alarms / kTrials
-            << "% of healthy nights\n";
-  EXPECT_GE(static_cast<double>(caught) / kTrials, 0.9);
-  EXPECT_LE(static_cast<double>(alarms) / kTrials, 0.01);
+  int alarms = 0;
+  for (int t = 0; t < kTrials; ++t) {
+    bool any = false;
+    for (const PassGates& p : nightlyCostGates())
+      for (const GateNoise& g : p.gates) any |= fails(g.logSd, p.threshold, 0.0);
+    alarms += any;
+  }
+  std::cout << "false alarms on " << 100.0 * alarms / kTrials << "% of healthy nights, over " << gates << " gates\n";
+  EXPECT_LE(static_cast<double>(alarms) / kTrials, 0.01) << "no alarm in 20 unchanged nights needs (1 - f)^20 >= 0.9";
 }
 
 TEST(HistoryGatePower, ATenNightHistoryIsTooShortForIt) {
-  Power p = simulate(kMeasuredCv, 10, kNightlyShadowGates, kDefaultFamilyAlpha, 0.20, 2);
+  Power p = simulate(kMeasuredCv, 10, nightlyGateCount(), kDefaultFamilyAlpha, 0.20, 2);
   EXPECT_LT(p.detected, 0.85) << "why the default history is 20 runs, not 10";
 }
 
