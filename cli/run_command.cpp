@@ -52,8 +52,7 @@ bool parseShard(const std::string& s, uint32_t& k, uint32_t& n) {
 // gets the values of the baseline its gates compared with, for report.html to show beside the run's.
 class ConsoleAndReport : public ResultSink {
  public:
-  using StoredLookup = std::function<std::optional<StoredBaseline>(const std::string& suite, const std::string& scenario)>;
-  ConsoleAndReport(ReportFilesSink& report, StoredLookup baselines) : mReport(report), mBaselines(std::move(baselines)) {}
+  explicit ConsoleAndReport(ReportFilesSink& report) : mReport(report) {}
   void runBegin(const RunInfo& run) override { mReport.runBegin(run); }
   void runFinish(const RunInfo& run) override { mReport.runFinish(run); }
   void scenarioDone(const ScenarioResult& r) override {
@@ -65,25 +64,11 @@ class ConsoleAndReport : public ResultSink {
     for (const ControlResult& c : r.controls)
       if (c.verdict != ControlVerdict::FailsAsExpected) std::cout << "      control " << c.name << " " << toString(c.verdict) << (c.error.empty() ? "" : ": " + c.error) << "\n";
     std::cout.flush();
-    ScenarioResult withBaseline = r;
-    try {
-      if (std::optional<StoredBaseline> b = mBaselines(r.suite, r.name)) {
-        BaselineValues v{{}, {}, b->blessed.by, b->blessed.why, b->blessed.commit, b->blessed.at, b->blessed.runId};
-        for (const GateResult& g : r.gates)
-          if (auto it = b->data.metrics.find(g.metric); it != b->data.metrics.end()) v.metrics[g.metric] = it->second;
-        for (const auto& [pass, p] : b->data.passes) v.passMedianMs[pass] = p.medianMs;
-        withBaseline.baseline = std::move(v);
-      }
-    } catch (const std::exception& e) {
-      // The runner already judged the gates; a baseline unreadable now only leaves the report without it.
-      std::cerr << "warning: baseline of " << r.suite << "/" << r.name << ": " << e.what() << "\n";
-    }
-    mReport.scenarioDone(withBaseline);
+    mReport.scenarioDone(r);
   }
 
  private:
   ReportFilesSink& mReport;
-  StoredLookup mBaselines;
 };
 
 // A scenario's blessed baseline: --baseline, else baselines/ beside its suite.
@@ -169,13 +154,9 @@ int runRun(const RunCommandOptions& o) {
     std::cerr << "warning: the machine workload failed, costs will have no machine ratio: " << e.what() << "\n";
   }
   ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
-  // The baseline report.html shows beside the run's values is the one the gates compared with: with
-  // --baseline-from-store that is the history, not a folder baseline that may also exist.
-  auto storedBaseline = [&](const std::string& suite, const std::string& scenario) -> std::optional<StoredBaseline> {
-    if (o.baselineFromStore) return std::nullopt;
-    return folderBaseline(suites, o.baseline, suite, scenario);
-  };
-  ConsoleAndReport console(report, storedBaseline);
+  // The runner puts the baseline the gates compared with in each result, so report.html shows that
+  // one: with --baseline-from-store the history, not a folder baseline that may also exist.
+  ConsoleAndReport console(report);
   std::optional<store::StoreSink> storeSink;
   std::vector<ResultSink*> sinks{&console};
   store::AnalysisOptions analysis;
@@ -188,8 +169,15 @@ int runRun(const RunCommandOptions& o) {
   history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
   BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
     if (o.baselineFromStore) return historyBaseline(*resultStore, suites, ro.run, o.baselineRuns, history, suite, scenario);
-    if (auto b = storedBaseline(suite, scenario)) return b->data;
-    return std::nullopt;
+    std::optional<StoredBaseline> b = folderBaseline(suites, o.baseline, suite, scenario);
+    if (!b) return std::nullopt;
+    BaselineScenario with = std::move(b->data);
+    with.by = b->blessed.by;
+    with.why = b->blessed.why;
+    with.commit = b->blessed.commit;
+    with.at = b->blessed.at;
+    with.runId = b->blessed.runId;
+    return with;
   };
   RunSummary summary;
   try {

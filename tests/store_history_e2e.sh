@@ -71,8 +71,16 @@ for i in range(1, 11):
                 assert g["status"] in ("pass", "skipped"), (i, sc["name"], g)
         if i <= 5:
             assert all(c["verdict"] == "fails as expected" for c in sc["controls"]), (i, sc["name"], sc["controls"])
-    if i >= 2:
-        assert all(sc["baseline"] is None for sc in report["scenarios"]), (i, "a folder baseline shown beside history-gated values")
+    # The report shows the baseline the gates compared with: the store's history (its failed runs
+    # left out), never the folder baseline.
+    for sc in report["scenarios"]:
+        b, runs = sc["baseline"], min(i - 1, 5) if sc["name"] == "translucency-layers" else i - 1
+        if i == 1:
+            assert b is None, (i, sc["name"], b)
+        else:
+            assert b is not None and b["from_history"] and b["history_runs"] == runs, (i, sc["name"], runs, b)
+            assert b["why"] != "a folder baseline the store's runs must ignore", (i, sc["name"], b)
+            assert "shadows" in b["pass_median_ms"], (i, sc["name"], b)
     print(f"run {i}: shadow-cost {gate['status']}: {gate['reason']}")
 PY
 run_id() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['run']['id'])" "$work/run$1/report.json"; }

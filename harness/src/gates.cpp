@@ -1,6 +1,7 @@
 #include "shadowbench/harness/gates.h"
 
 #include "shadowbench/harness/measure.h"
+#include "shadowbench/harness/statistics.h"
 #include "shadowbench/vocabulary/metric_catalogue.h"
 
 #include <cmath>
@@ -146,6 +147,21 @@ std::vector<std::string> baselineMetricKeys(const Scenario& s) {
     for (std::string& k : gateKeys(s, g, info)) out.push_back(std::move(k));
   }
   return out;
+}
+
+std::optional<BaselineValues> baselineValues(const std::vector<GateSpec>& gates, const std::optional<BaselineScenario>& baseline) {
+  if (!baseline || (baseline->fromHistory && baseline->historyRuns == 0)) return std::nullopt;
+  const BaselineScenario& b = *baseline;
+  BaselineValues v{{}, {}, b.by, b.why, b.commit, b.at, b.runId, b.fromHistory, b.historyRuns};
+  for (const GateSpec& g : gates)
+    if (auto it = b.metrics.find(g.metric); it != b.metrics.end()) v.metrics[g.metric] = it->second;
+  if (b.fromHistory) {
+    for (const auto& [pass, history] : b.passHistoryMs)
+      if (!history.empty()) v.passMedianMs[pass] = median(history);
+  } else {
+    for (const auto& [pass, p] : b.passes) v.passMedianMs[pass] = p.medianMs;
+  }
+  return v;
 }
 
 size_t costGateCount(const std::vector<Suite>& suites) {

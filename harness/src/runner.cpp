@@ -127,6 +127,7 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
     r.passes = passStats(m);
     r.counters = m.frames.empty() ? std::map<std::string, double>{} : m.frames.back().counters;
     r.gates = evaluateGates(first, s.gates, r.metrics, r.passes, baseline);
+    r.baseline = baselineValues(s.gates, baseline);
     r.harnessSeconds["metrics"] += secondsSince(t);
     auto io = Clock::now();
     writeImages(o, suite, s, m, r);

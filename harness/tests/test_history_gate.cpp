@@ -50,6 +50,37 @@ TEST(HistoryGate, FailsOnlyWhenBothLargeAndOutsideTheSpread) {
   EXPECT_GT(c.relativeChange, 0.3);
 }
 
+TEST(BaselineValues, AReportShowsTheHistoryItsGatesComparedWith) {
+  GateSpec g;
+  g.name = "quality";
+  g.metric = "rmse/visibility/all/light0";
+  BaselineScenario h;
+  h.fromHistory = true;
+  h.historyRuns = 5;
+  h.metrics[g.metric] = MetricValue::of(0.02);
+  h.metrics["flip_mean/visibility/all/light0"] = MetricValue::of(0.1);
+  h.passHistoryMs["shadows"] = {2.0, 5.0, 3.0, 4.0, 1.0};
+  h.runId = "newest";
+  std::optional<BaselineValues> v = baselineValues({g}, h);
+  ASSERT_TRUE(v);
+  EXPECT_TRUE(v->fromHistory);
+  EXPECT_EQ(v->historyRuns, 5u);
+  EXPECT_EQ(v->runId, "newest");
+  EXPECT_EQ(v->passMedianMs.at("shadows"), 3.0) << "the median of the runs' lower quartiles, what the cost gate reads";
+  EXPECT_EQ(v->metrics.size(), 1u) << "only what a gate reads";
+  h.historyRuns = 0;
+  h.passHistoryMs.clear();
+  EXPECT_FALSE(baselineValues({g}, h)) << "an empty history is no baseline";
+  BaselineScenario blessed;
+  blessed.passes["shadows"].medianMs = 7.0;
+  blessed.by = "ci-bot";
+  v = baselineValues({g}, blessed);
+  ASSERT_TRUE(v);
+  EXPECT_FALSE(v->fromHistory);
+  EXPECT_EQ(v->passMedianMs.at("shadows"), 7.0);
+  EXPECT_EQ(v->by, "ci-bot");
+}
+
 // The power analysis. Each night's lower-quartile shadow-pass time is lognormal around the true cost
 // with the run-to-run variation measured on this machine (2 cores, lavapipe; docs/harness.md): 8
 // fresh processes of nightly's lights-spot at 64 frames gave a log-sd of 3.1% (translucency-layers

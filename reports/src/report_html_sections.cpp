@@ -152,6 +152,10 @@ std::string costs(const ScenarioResult& r) {
 std::string baselineNote(const ScenarioResult& r) {
   if (!r.baseline) return "<p class=\"note\">No baseline for this scenario: gates that compare with one are skipped until a run is blessed (their controls are still judged).</p>\n";
   const BaselineValues& b = *r.baseline;
+  if (b.fromHistory)
+    return "<p class=\"note\">Baseline: the median of the last " + std::to_string(b.historyRuns) +
+           " comparable runs in the store (this branch, device and CPU model), the newest <span class=\"mono\">" + esc(b.runId) + "</span>" +
+           (b.commit.empty() ? "" : " at commit <span class=\"mono\">" + esc(b.commit.substr(0, 12)) + "</span>") + ".</p>\n";
   return "<p class=\"note\">Baseline blessed by " + esc(b.by.empty() ? "unknown" : b.by) + (b.at.empty() ? "" : " at " + esc(b.at)) +
          (b.commit.empty() ? "" : ", commit <span class=\"mono\">" + esc(b.commit.substr(0, 12)) + "</span>") +
          (b.why.empty() ? "" : ": “" + esc(b.why) + "”") + ".</p>\n";

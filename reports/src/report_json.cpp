@@ -23,8 +23,8 @@ Json baselineJson(const std::optional<BaselineValues>& b) {
   if (!b) return nullptr;
   Json metrics = Json::object();
   for (const auto& [k, v] : b->metrics) metrics[k] = valueJson(v);
-  return Json{{"metrics", metrics}, {"pass_median_ms", b->passMedianMs}, {"by", b->by}, {"why", b->why},
-              {"commit", b->commit}, {"at", b->at}, {"run_id", b->runId}};
+  return Json{{"metrics", metrics}, {"pass_median_ms", b->passMedianMs}, {"by", b->by}, {"why", b->why}, {"commit", b->commit},
+              {"at", b->at}, {"run_id", b->runId}, {"from_history", b->fromHistory}, {"history_runs", b->historyRuns}};
 }
 
 }  // namespace

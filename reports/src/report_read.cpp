@@ -149,6 +149,8 @@ ScenarioResult scenarioFrom(const Json& s, const Reader& r, const std::string& a
     bv.commit = r.optStr(*b, "commit");
     bv.at = r.optStr(*b, "at");
     bv.runId = r.optStr(*b, "run_id");
+    bv.fromHistory = b->value("from_history", false);
+    bv.historyRuns = b->value("history_runs", size_t{0});
     res.baseline = std::move(bv);
   }
   if (auto cs = s.find("curves"); cs != s.end() && cs->is_array()) {

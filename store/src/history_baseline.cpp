@@ -23,6 +23,12 @@ BaselineScenario baselineFromHistory(const std::vector<HistoryEntry>& history, c
     double recorded = spreads.count(key) ? median(spreads[key]) : 0.0;
     b.metricSpread[key] = std::max(recorded, sampleStdDev(v));
   }
+  if (!history.empty()) {
+    const HistoryEntry& newest = history.back();
+    b.commit = newest.commit;
+    b.at = newest.start;
+    b.runId = newest.runId;
+  }
   return b;
 }
 

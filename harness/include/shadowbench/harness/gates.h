@@ -23,7 +23,14 @@ struct BaselineScenario {
   size_t historyRuns = 0;
   std::map<std::string, std::vector<double>> passHistoryMs;
   HistoryOptions history;  // alpha already divided among the suite's cost gates
+  // Where it came from, for the reports: who blessed it, or the newest run of its history.
+  std::string by, why, commit, at, runId;
 };
+
+// What the reports show beside the run's values: the baseline's value of each metric the gates read
+// and each pass's median (a history's: the median of its runs' lower quartiles, what the cost gates
+// compare with). Nothing from a history that holds no run.
+std::optional<BaselineValues> baselineValues(const std::vector<GateSpec>& gates, const std::optional<BaselineScenario>& baseline);
 
 // The cost gates that compare with a baseline in these suites (each scenario's, not its controls'):
 // the number the suite's false-alarm rate is divided among.

@@ -56,6 +56,9 @@ struct BaselineValues {
   MetricMap metrics;
   std::map<std::string, double> passMedianMs;
   std::string by, why, commit, at, runId;
+  // A baseline from the store's history (--baseline-from-store) rather than a blessed one.
+  bool fromHistory = false;
+  size_t historyRuns = 0;
 };
 
 struct ScenarioResult {
