@@ -69,6 +69,9 @@ void reanalyse(store::Store& s, const store::AnalysisOptions& a) {
   std::cout << "analysed " << n << " runs again\n";
 }
 
+// --after and --group ask whether a run made something new: exit 1 if so.
+bool gating(const HistoryOptions& o) { return !o.filter.after.empty() || !o.filter.group.empty(); }
+
 int history(const HistoryOptions& o) {
   std::unique_ptr<store::Store> s;
   if (storeUri(o.store).empty()) {
@@ -86,13 +89,14 @@ int history(const HistoryOptions& o) {
     std::vector<store::Finding> findings = s->findings(o.filter);
     if (o.json) {
       std::cout << service::findingsJson(findings).dump(2) << "\n";
-      return !o.filter.after.empty() && !findings.empty() ? kExitGateFailed : kExitOk;
+      return gating(o) && !findings.empty() ? kExitGateFailed : kExitOk;
     }
     std::map<std::string, std::vector<const store::Finding*>> byKey;
     for (const store::Finding& f : findings) byKey[keyText(f.key) + "\t" + f.series].push_back(&f);
     if (!o.findingsOnly) {
       store::FindingFilter all = o.filter;
       all.after.clear();
+      all.group.clear();
       for (const store::SeriesKey& k : s->seriesKeys(all)) {
         std::cout << keyText(k) << "\n";
         std::vector<store::HistoryEntry> h = s->history(k, o.runs);
@@ -114,8 +118,9 @@ int history(const HistoryOptions& o) {
         for (const store::Finding* f : fs) std::cout << key.substr(0, key.find('\t')) << "  " << fs.front()->series << "  " << describe(*f) << "\n";
     }
     std::cout << findings.size() << (findings.size() == 1 ? " finding" : " findings")
-              << (o.filter.after.empty() ? "" : " newer than run " + o.filter.after) << "\n";
-    return !o.filter.after.empty() && !findings.empty() ? kExitGateFailed : kExitOk;
+              << (o.filter.after.empty() ? "" : " newer than run " + o.filter.after)
+              << (o.filter.group.empty() ? "" : " made by run group " + o.filter.group) << "\n";
+    return gating(o) && !findings.empty() ? kExitGateFailed : kExitOk;
   } catch (const store::StoreError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitStoreError;
@@ -133,6 +138,7 @@ Command addHistoryCommand(CLI::App& app) {
   sub->add_option("--metric", o->filter.seriesGlob, "Only series matching this glob (a metric key, pass_ms/<pass>, pass_ratio/<pass>)");
   sub->add_option("--branch", o->filter.branch, "Only this branch");
   sub->add_option("--after", o->filter.after, "Only findings newer than this run; exit 1 if there is one");
+  sub->add_option("--group", o->filter.group, "Only findings the runs of this run group made (its shards); exit 1 if there is one");
   sub->add_option("--runs", o->runs, "How many of each series' latest values to print (default 20)")->check(CLI::Range(1, 100000));
   sub->add_flag("--findings-only", o->findingsOnly, "Print the findings, not the series");
   sub->add_flag("--json", o->json, "Print the findings as a JSON array (docs/history.md), not the series");

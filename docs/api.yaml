@@ -80,6 +80,7 @@ paths:
         - {name: metric, in: query, schema: {type: string}}
         - {name: branch, in: query, schema: {type: string}}
         - {name: after, in: query, schema: {type: string}, description: only findings newer than this run}
+        - {name: group, in: query, schema: {type: string}, description: "only findings the runs of this run group made (a step's first run after it, a drift's last run)"}
       responses:
         "200": {description: findings, content: {application/json: {schema: {type: array, items: {$ref: "#/components/schemas/Finding"}}}}}
         "404": {$ref: "#/components/responses/Error"}

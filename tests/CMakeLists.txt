@@ -58,3 +58,10 @@ add_test(NAME docs.module_graph COMMAND ${Python3_EXECUTABLE} ${SHADOWBENCH_SOUR
          --cmake ${CMAKE_COMMAND} --generator ${CMAKE_GENERATOR})
 set_tests_properties(docs.standalone docs.module_graph PROPERTIES LABELS unit)
 set_tests_properties(docs.module_graph PROPERTIES TIMEOUT 180)
+# The examples' sharded pipeline on one machine (ci/examples/local-shards), with its own PostgreSQL server.
+add_test(NAME e2e.local_shards COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/local_shards_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/local-shards)
+set_tests_properties(e2e.local_shards PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 RUN_SERIAL ON)
+# The CI examples use only commands, subcommands and flags that exist, in the sharded nightly's shape.
+add_test(NAME e2e.ci_examples COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_examples.py ${sb} ${SHADOWBENCH_SOURCE_DIR})
+set_tests_properties(e2e.ci_examples PROPERTIES LABELS "e2e")

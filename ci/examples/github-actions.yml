@@ -24,20 +24,26 @@ jobs:
         with:
           name: smoke-${{ matrix.shard }}
           path: out/smoke-${{ matrix.shard }}
-  # The nightly suite in four shards writing to one PostgreSQL store (a repository secret holds its
-  # URI); each shard's gates compare with the store's history of this branch and CPU model, and the
-  # last job merges the shards into one run folder whose exit code gates the pipeline.
+  # The nightly suite in four shards on four runners, each uploading its run folder to one
+  # `shadowbench serve` backed by PostgreSQL (its address a repository variable, its token a secret);
+  # a shard's own exit code does not stop the pipeline: the last job merges the shards into one run
+  # folder, whose exit code gates, and then fails on any change point or drift the history analysis
+  # found in this night's runs (`history --group`, read from the service's store).
+  # ci/examples/local-shards runs the same flow on one machine.
   nightly:
     if: github.event_name == 'schedule'
     runs-on: [self-hosted, debian-12]
     strategy:
+      fail-fast: false
       matrix: {shard: [1, 2, 3, 4]}
     env:
-      SHADOWBENCH_STORE: ${{ secrets.SHADOWBENCH_STORE }}
+      SHADOWBENCH_TOKEN: ${{ secrets.SHADOWBENCH_TOKEN }}
+      OUT_DIR: out/nightly-${{ matrix.shard }}
+      FALSE_ALARM_RUNS: 0
     steps:
       - uses: actions/checkout@v4
-      - run: ci/setup && ci/build
-      - run: build/shadowbench run suites/nightly.json --shard ${{ matrix.shard }}/4 --baseline-from-store --out out/nightly-${{ matrix.shard }}
+      - run: ci/nightly --shard ${{ matrix.shard }}/4 --run-group gha-${{ github.run_id }} --upload ${{ vars.SHADOWBENCH_URL }}
+        continue-on-error: true
       - uses: actions/upload-artifact@v4
         if: always()
         with:
@@ -47,6 +53,8 @@ jobs:
     needs: nightly
     if: always() && github.event_name == 'schedule'
     runs-on: [self-hosted, debian-12]
+    env:
+      SHADOWBENCH_STORE: ${{ secrets.SHADOWBENCH_STORE }}
     steps:
       - uses: actions/checkout@v4
       - run: ci/setup && ci/build
@@ -55,6 +63,8 @@ jobs:
           pattern: nightly-*
           path: out
       - run: build/shadowbench merge out/nightly-1 out/nightly-2 out/nightly-3 out/nightly-4 --out out/nightly
+      - run: build/shadowbench history --group gha-${{ github.run_id }} --findings-only
+        if: always()
       - uses: actions/upload-artifact@v4
         if: always()
         with:

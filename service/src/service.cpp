@@ -141,6 +141,7 @@ struct Service::Impl {
   Reply changes(const httplib::Request& req) {
     store::FindingFilter f = filterFrom(req);
     f.after = param(req, "after");
+    f.group = param(req, "group");
     if (!f.after.empty() && !store.run(f.after)) return errorReply(404, "after: no run " + f.after);
     return {200, findingsJson(store.findings(f)).dump()};
   }

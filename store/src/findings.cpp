@@ -139,8 +139,9 @@ std::vector<Finding> Store::findings(const FindingFilter& f) const {
       "f.relative_slope, f.found_by FROM findings f JOIN runs r ON r.id = f.run_id JOIN runs l ON l.id = f.last_run_id "
       "WHERE (CAST($1 AS TEXT) = '' OR f.suite = $1) AND (CAST($2 AS TEXT) = '' OR f.branch = $2) "
       "AND (CAST($3 AS TEXT) = '' OR (f.kind = 'step' AND r.started_at > $3) OR (f.kind = 'drift' AND l.started_at > $3)) "
+      "AND (CAST($4 AS TEXT) = '' OR (f.kind = 'step' AND r.run_group = $4) OR (f.kind = 'drift' AND l.run_group = $4)) "
       "ORDER BY r.started_at, f.id",
-      {f.suite, f.branch, after});
+      {f.suite, f.branch, after, f.group});
   std::vector<Finding> out;
   for (const Row& row : rows) {
     Finding x;

@@ -114,6 +114,18 @@ TEST_P(FindingsTest, FindingsNewerThanARun) {
   EXPECT_THROW(store->findings(f), StoreError);
 }
 
+TEST_P(FindingsTest, FindingsARunGroupMade) {
+  for (int k = 1; k <= 30; ++k) record(k, {k >= 21 ? 5.2 : 4.0});
+  FindingFilter f;
+  f.seriesGlob = "pass_ms/*";
+  f.group = "group-" + id(21);  // store_samples.h: each night its own group
+  ASSERT_EQ(store->findings(f).size(), 1u) << "the step's first run after it is in the group";
+  f.group = "group-" + id(22);
+  EXPECT_TRUE(store->findings(f).empty());
+  f.group = "no-such-group";
+  EXPECT_TRUE(store->findings(f).empty());
+}
+
 TEST_P(FindingsTest, ADriftIsOneDriftNotManySteps) {
   for (int k = 1; k <= 30; ++k) record(k, {4.0 * (1.0 + 0.01 * k)});  // 1% a night
   std::vector<Finding> f = of("pass_ms/shadows");

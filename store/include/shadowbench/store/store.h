@@ -100,6 +100,7 @@ struct FindingFilter {
   std::string seriesGlob;    // fnmatch; empty: any
   std::string branch;        // empty: any
   std::string after;         // a run id: only findings whose run started after that run's start
+  std::string group;         // a run group: only findings its runs made (a step's first run after it, a drift's last run)
 };
 
 struct PruneOptions {
