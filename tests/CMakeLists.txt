@@ -48,7 +48,7 @@ add_test(NAME e2e.merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/merge_e2e.sh ${sb} $
 # Equal statuses need the smoke suite's cost control to fail in each of the three runs: alone too.
 set_tests_properties(e2e.merge PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600 RUN_SERIAL ON)
 add_test(NAME e2e.service COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/service_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/service)
-set_tests_properties(e2e.service PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
+set_tests_properties(e2e.service PROPERTIES LABELS "e2e;lavapipe;browser" TIMEOUT 300)
 add_subdirectory(proofs)
 
 # The repository stands alone: no citation of documents outside it, no dead link in its markdown, and

@@ -11,10 +11,7 @@ set -euo pipefail
 sb=$1 root=$(cd "$2" && pwd)
 mkdir -p "$3"
 work=$(cd "$3" && pwd)  # absolute: it becomes a file:// URL
-chromium=$(command -v chromium || command -v chromium-browser || true)
-[[ -n $chromium ]] || { echo "chromium not found: ci/setup installs it (ci/packages.txt)" >&2; exit 1; }
 rm -rf "$work/out" "$work/broken-image" "$work/broken-flip" "$work/profiles"
-mkdir -p "$work/profiles"
 export MESA_SHADER_CACHE_DIR=$work/mesa-cache
 
 # Exit 1 is expected: weak-control's control passes its gate (the gate lost its power).
@@ -28,24 +25,10 @@ cat "$work/run.log"
 for f in report.html report.json junit.xml benchmark.json; do [[ -s $work/out/$f ]] || { echo "no $f" >&2; exit 1; }; done
 xmllint --noout --schema "$root/reports/tests/data/junit-jenkins.xsd" "$work/out/junit.xml"
 
-n=0
-browse() {  # browse OUTPUT_FILE CHROMIUM_ARGS...: a fresh profile each time, nothing from the network
-  local out=$1
-  shift
-  n=$((n + 1))
-  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update \
-    --disable-sync --no-first-run --user-data-dir="$work/profiles/$n" --enable-logging=stderr --v=0 \
-    --virtual-time-budget=10000 "$@" >"$out" 2>"$out.log" || true
-}
-selftest() {  # selftest DIR NAME: prints the verdict line; fails unless the verdict element is there
-  local dir=$1 name=$2
-  browse "$work/$name.dom.html" --dump-dom "file://$dir/report.html#selftest"
-  grep -q 'id="selftest-verdict"' "$work/$name.dom.html" || { echo "$name: no self-test verdict in the DOM" >&2; tail -n 20 "$work/$name.dom.html.log" >&2; return 1; }
-  sed -n '/id="selftest-verdict"/,/<\/pre>/p' "$work/$name.dom.html"
-}
+source "$root/tests/chromium.sh"
 
 # The real report: the self-test passes and Chromium logged no console message.
-selftest "$work/out" report
+selftest "file://$work/out/report.html#selftest" report
 grep -q 'data-verdict="pass"' "$work/report.dom.html" || { echo "report.html failed its self-test" >&2; exit 1; }
 if grep -E 'CONSOLE|Uncaught' "$work/report.dom.html.log"; then echo "report.html wrote to the console" >&2; exit 1; fi
 browse "$work/screenshot.out" --screenshot="$work/report.png" --window-size=1400,4000 "file://$work/out/report.html"
@@ -55,7 +38,7 @@ browse "$work/screenshot.out" --screenshot="$work/report.png" --window-size=1400
 cp -r "$work/out" "$work/broken-image"
 victim=$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(r["scenarios"][0]["images"]["flip"])' "$work/out/report.json")
 rm "$work/broken-image/$victim"
-selftest "$work/broken-image" broken-image
+selftest "file://$work/broken-image/report.html#selftest" broken-image
 grep -q 'data-verdict="fail"' "$work/broken-image.dom.html" || { echo "the self-test missed a missing image" >&2; exit 1; }
 grep -q "image did not load: $victim" "$work/broken-image.dom.html"
 
@@ -63,7 +46,7 @@ grep -q "image did not load: $victim" "$work/broken-image.dom.html"
 cp -r "$work/out" "$work/broken-flip"
 sed -i 's/frame.addEventListener("click", toggle);//' "$work/broken-flip/report.html"
 ! cmp -s "$work/out/report.html" "$work/broken-flip/report.html" || { echo "could not break the flip control" >&2; exit 1; }
-selftest "$work/broken-flip" broken-flip
+selftest "file://$work/broken-flip/report.html#selftest" broken-flip
 grep -q 'data-verdict="fail"' "$work/broken-flip.dom.html" || { echo "the self-test missed a broken flip control" >&2; exit 1; }
 grep -q 'flip control did not switch' "$work/broken-flip.dom.html"
 echo "report.html passes in Chromium; screenshot: $work/report.png"

@@ -36,4 +36,17 @@ std::span<const std::pair<const char*, const char*>> dashboardHeaders() {
   return headers;
 }
 
+std::span<const std::pair<const char*, const char*>> artefactHeaders() {
+  // report.html runs its own inline script, and whoever holds the token wrote it. As a sandboxed
+  // document it gets an opaque origin: it cannot read the dashboard's storage or call the API as the
+  // dashboard would, may load only images from this service, and can send nothing anywhere.
+  static const std::array<std::pair<const char*, const char*>, 2> headers{{
+      {"Content-Security-Policy",
+       "sandbox allow-scripts; default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' data:; "
+       "base-uri 'none'; form-action 'none'"},
+      {"X-Content-Type-Options", "nosniff"},
+  }};
+  return headers;
+}
+
 }  // namespace sb::service

@@ -18,4 +18,8 @@ std::span<const DashboardFile> dashboardFiles();
 // Name and value of each header every dashboard file is sent with.
 std::span<const std::pair<const char*, const char*>> dashboardHeaders();
 
+// The headers of a run's stored files (report.html and its images): the uploader's content, served
+// from the dashboard's origin.
+std::span<const std::pair<const char*, const char*>> artefactHeaders();
+
 }  // namespace sb::service

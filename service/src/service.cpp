@@ -176,6 +176,7 @@ struct Service::Impl {
       std::optional<std::string> bytes = path.empty() ? std::nullopt : store.artefact(req.matches[1], path);
       if (!bytes) return reply(res, errorReply(404, "run " + std::string(req.matches[1]) + " holds no file " + std::string(req.matches[2])));
       const std::string ext = std::filesystem::path(path).extension().string();
+      for (const auto& [name, value] : artefactHeaders()) res.set_header(name, value);
       res.set_content(*bytes, ext == ".html" ? "text/html" : ext == ".json" ? kJson : ext == ".png" ? "image/png" : ext == ".xml" ? "application/xml"
                                                                                                                                 : "application/octet-stream");
     });

@@ -13,10 +13,7 @@ set -euo pipefail
 sb=$1 root=$(cd "$2" && pwd)
 mkdir -p "$3"
 work=$(cd "$3" && pwd)
-chromium=$(command -v chromium || command -v chromium-browser || true)
-[[ -n $chromium ]] || { echo "chromium not found: ci/setup installs it (ci/packages.txt)" >&2; exit 1; }
 rm -rf "$work/profiles" "$work"/*.sqlite* "$work"/*.log "$work"/*.html "$work"/*.js "$work"/*.png
-mkdir -p "$work/profiles"
 
 pids=()
 # SIGTERM, then SIGKILL for any still there after 2 s: `serve` can hang in its SIGTERM handler (it waits
@@ -42,20 +39,7 @@ serve() {  # serve STORE LOG: starts a service on a free port; sets url
   [[ -n $url ]] || { echo "the service did not start:" >&2; cat "$2" >&2; exit 1; }
 }
 
-n=0
-browse() {  # browse OUTPUT_FILE CHROMIUM_ARGS...: a fresh profile each time, nothing from the network
-  local out=$1
-  shift
-  n=$((n + 1))
-  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update \
-    --disable-sync --no-first-run --user-data-dir="$work/profiles/$n" --enable-logging=stderr --v=0 \
-    --virtual-time-budget=10000 "$@" >"$out" 2>"$out.log" || true
-}
-selftest() {  # selftest BASE_URL NAME: prints the verdict; fails unless the verdict element is there
-  browse "$work/$2.dom.html" --dump-dom "$1/#selftest"
-  grep -q 'id="selftest-verdict"' "$work/$2.dom.html" || { echo "$2: no self-test verdict in the DOM" >&2; tail -n 20 "$work/$2.dom.html.log" >&2; return 1; }
-  sed -n '/id="selftest-verdict"/,/<\/pre>/p' "$work/$2.dom.html"
-}
+source "$root/tests/chromium.sh"
 
 serve "$work/store.sqlite" "$work/serve.log"
 python3 - "$url" "$root/reports/tests/data/golden_report.json" <<'EOF'
@@ -118,7 +102,7 @@ curl -sf "$url/dashboard" | cmp -s - "$work/page.html" || { echo "/dashboard is 
 
 # The real data: the self-test passes and Chromium logged no console message.
 began=$(date +%s%N)
-selftest "$url" dashboard
+selftest "$url/#selftest" dashboard
 took_ms=$(( ($(date +%s%N) - began) / 1000000 ))
 grep -q 'data-verdict="pass"' "$work/dashboard.dom.html" || { echo "the dashboard failed its self-test" >&2; exit 1; }
 if grep -E 'CONSOLE|Uncaught' "$work/dashboard.dom.html.log"; then echo "the dashboard wrote to the console" >&2; exit 1; fi
@@ -129,7 +113,7 @@ browse "$work/screenshot.out" --screenshot="$work/dashboard.png" --window-size=1
 
 # An empty store must fail: no rows, nothing to chart.
 serve "$work/empty.sqlite" "$work/empty.log"
-selftest "$url" empty
+selftest "$url/#selftest" empty
 grep -q 'data-verdict="fail"' "$work/empty.dom.html" || { echo "the self-test passed on an empty store" >&2; exit 1; }
 grep -q 'the runs table has no rows' "$work/empty.dom.html"
 
@@ -166,7 +150,7 @@ EOF
   local proxy=""
   for _ in $(seq 100); do proxy=$(sed -n 's|^serving on \(http://[^/]*\)/.*|\1|p' "$work/$1-proxy.log"); [[ -n $proxy ]] && break; sleep 0.1; done
   [[ -n $proxy ]] || { echo "the proxy did not start" >&2; cat "$work/$1-proxy.log" >&2; exit 1; }
-  selftest "$proxy" "$1"
+  selftest "$proxy/#selftest" "$1"
   grep -q 'data-verdict="fail"' "$work/$1.dom.html" || { echo "the self-test missed $1" >&2; exit 1; }
   grep -q "$3" "$work/$1.dom.html" || { echo "$1: expected \"$3\" among the problems" >&2; exit 1; }
 }
