@@ -8,8 +8,6 @@
 #include "shadowbench/store/series.h"
 #include "shadowbench/store/store.h"
 
-#include <fnmatch.h>
-
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -94,24 +92,15 @@ int history(const HistoryOptions& o) {
     std::map<std::string, std::vector<const store::Finding*>> byKey;
     for (const store::Finding& f : findings) byKey[keyText(f.key) + "\t" + f.series].push_back(&f);
     if (!o.findingsOnly) {
-      store::FindingFilter all = o.filter;
-      all.after.clear();
-      all.group.clear();
-      for (const store::SeriesKey& k : s->seriesKeys(all)) {
-        std::cout << keyText(k) << "\n";
-        std::vector<store::HistoryEntry> h = s->history(k, o.runs);
-        // The series the analysis reads (gated metrics and pass costs); with --metric, any metric.
-        std::vector<std::string> metrics;
-        if (!h.empty() && o.filter.seriesGlob.empty()) metrics = s->gatedMetrics(h.back().runId, k.suite, k.scenario);
-        else if (!h.empty())
-          for (const auto& [m, v] : h.back().metrics) metrics.push_back(m);
-        for (const auto& [series, points] : store::seriesFrom(h, metrics)) {
-          if (!o.filter.seriesGlob.empty() && fnmatch(o.filter.seriesGlob.c_str(), series.c_str(), 0) != 0) continue;
-          std::cout << "  " << series << ":";
-          for (const store::SeriesPoint& p : points) std::cout << " " << number(p.value);
-          std::cout << "\n";
-          for (const store::Finding* f : byKey[keyText(k) + "\t" + series]) std::cout << "    " << describe(*f) << "\n";
-        }
+      const store::SeriesKey* last = nullptr;
+      const std::vector<store::KeyedSeries> all = store::listSeries(*s, o.filter, o.runs);
+      for (const store::KeyedSeries& series : all) {
+        if (!last || !(*last == series.key)) std::cout << keyText(series.key) << "\n";
+        last = &series.key;
+        std::cout << "  " << series.name << ":";
+        for (const store::SeriesPoint& p : series.points) std::cout << " " << number(p.value);
+        std::cout << "\n";
+        for (const store::Finding* f : byKey[keyText(series.key) + "\t" + series.name]) std::cout << "    " << describe(*f) << "\n";
       }
     } else {
       for (const auto& [key, fs] : byKey)

@@ -8,7 +8,6 @@
 
 #include <httplib.h>
 
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <atomic>
@@ -28,8 +27,6 @@ void reply(httplib::Response& res, const Reply& r) {
 }
 
 std::string param(const httplib::Request& req, const char* name) { return req.has_param(name) ? req.get_param_value(name) : ""; }
-
-bool matches(const std::string& glob, const std::string& s) { return glob.empty() || fnmatch(glob.c_str(), s.c_str(), 0) == 0; }
 
 // The query parameters /api/series and /api/changes share.
 store::FindingFilter filterFrom(const httplib::Request& req) {
@@ -118,22 +115,11 @@ struct Service::Impl {
     if (req.has_param("runs")) runs = std::clamp<size_t>(std::strtoul(param(req, "runs").c_str(), nullptr, 10), 1, 100000);
     std::vector<store::Finding> findings = store.findings(f);
     Json out = Json::array();
-    for (const store::SeriesKey& k : store.seriesKeys(f)) {
-      if (!device.empty() && k.device != device) continue;
-      std::vector<store::HistoryEntry> h = store.history(k, runs);
-      if (h.empty()) continue;
-      std::vector<std::string> metrics = store.gatedMetrics(h.back().runId, k.suite, k.scenario);
-      if (!f.seriesGlob.empty()) {
-        metrics.clear();
-        for (const auto& [m, v] : h.back().metrics) metrics.push_back(m);
-      }
-      for (const auto& [name, points] : store::seriesFrom(h, metrics)) {
-        if (!matches(f.seriesGlob, name)) continue;
-        std::vector<store::Finding> mine;
-        for (const store::Finding& x : findings)
-          if (x.series == name && x.key == k) mine.push_back(x);
-        out.push_back(seriesJson(k, name, points, mine));
-      }
+    for (const store::KeyedSeries& s : store::listSeries(store, f, runs, device)) {
+      std::vector<store::Finding> mine;
+      for (const store::Finding& x : findings)
+        if (x.series == s.name && x.key == s.key) mine.push_back(x);
+      out.push_back(seriesJson(s.key, s.name, s.points, mine));
     }
     return {200, out.dump()};
   }

@@ -3,6 +3,8 @@
 #include "shadowbench/harness/machine_workload.h"
 #include "shadowbench/harness/statistics.h"
 
+#include <fnmatch.h>
+
 namespace sb::store {
 
 std::string passSeries(const std::string& pass) { return "pass_ms/" + pass; }
@@ -24,6 +26,27 @@ std::map<std::string, std::vector<SeriesPoint>> seriesFrom(const std::vector<His
       if (workload != e.workloadMs.end() && workload->second > 0.0)
         out[passRatioSeries(pass)].push_back({e.runId, e.start, ms / workload->second});
     }
+  }
+  return out;
+}
+
+std::vector<KeyedSeries> listSeries(const Store& store, FindingFilter filter, size_t runs, const std::string& device) {
+  filter.after.clear();
+  filter.group.clear();
+  const std::string& glob = filter.seriesGlob;
+  std::vector<KeyedSeries> out;
+  for (const SeriesKey& k : store.seriesKeys(filter)) {
+    if (!device.empty() && k.device != device) continue;
+    std::vector<HistoryEntry> h = store.history(k, runs);
+    if (h.empty()) continue;
+    std::vector<std::string> metrics;
+    if (glob.empty()) {
+      metrics = store.gatedMetrics(h.back().runId, k.suite, k.scenario);
+    } else {
+      for (const auto& [m, v] : h.back().metrics) metrics.push_back(m);
+    }
+    for (auto& [name, points] : seriesFrom(h, metrics))
+      if (glob.empty() || fnmatch(glob.c_str(), name.c_str(), 0) == 0) out.push_back({k, name, std::move(points)});
   }
   return out;
 }

@@ -27,4 +27,16 @@ std::string passRatioSeries(const std::string& pass);
 std::map<std::string, std::vector<SeriesPoint>> seriesFrom(const std::vector<HistoryEntry>& history,
                                                            const std::vector<std::string>& metrics);
 
+// The series a filter selects, as `history` prints them and GET /api/series answers: for each series
+// key the filter matches (and `device`, when not empty), over its last `runs` complete runs, the
+// series the analysis reads (the newest run's gated metrics and every pass's costs), or with a
+// series glob every metric and cost matching it. Findings are not read here: the filter's `after`
+// and `group` do not apply.
+struct KeyedSeries {
+  SeriesKey key;
+  std::string name;
+  std::vector<SeriesPoint> points;
+};
+std::vector<KeyedSeries> listSeries(const Store& store, FindingFilter filter, size_t runs, const std::string& device = "");
+
 }  // namespace sb::store
