@@ -5,26 +5,12 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
-# The dashboard's files become C++ strings (sb::templates::k<Name>) with report.html's embedding
-# script, rebuilt when a file changes.
-set(dashboard_files
+# The dashboard's files become C++ strings (sb::templates::k<Name>), as report.html's templates do.
+shadowbench_embed_texts(dashboard_sources ${CMAKE_CURRENT_SOURCE_DIR}/dashboard
   dashboard.html kDashboardHtml
   dashboard.js kDashboardJs
   dashboard.css kDashboardCss
 )
-set(dashboard_sources "")
-set(embed_script ${SHADOWBENCH_SOURCE_DIR}/reports/cmake/embed_text.cmake)
-while(dashboard_files)
-  list(POP_FRONT dashboard_files file name)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/dashboard/${file}.cpp)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/dashboard/${file} -DOUTPUT=${out} -DNAME=${name} -P ${embed_script}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/${file} ${embed_script}
-    COMMENT "Embedding service/dashboard/${file}"
-    VERBATIM)
-  list(APPEND dashboard_sources ${out})
-endwhile()
 
 add_library(shadowbench_service
   src/api_json.cpp
@@ -38,3 +24,4 @@ target_include_directories(shadowbench_service PUBLIC include PRIVATE src)
 target_link_libraries(shadowbench_service PUBLIC shadowbench::store PRIVATE shadowbench::reports PkgConfig::HTTPLIB Threads::Threads)
 
 add_subdirectory(tests)
+add_subdirectory(bench)

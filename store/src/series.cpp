@@ -37,12 +37,19 @@ std::vector<KeyedSeries> listSeries(const Store& store, FindingFilter filter, si
   std::vector<KeyedSeries> out;
   for (const SeriesKey& k : store.seriesKeys(filter)) {
     if (!device.empty() && k.device != device) continue;
-    std::vector<HistoryEntry> h = store.history(k, runs);
-    if (h.empty()) continue;
+    std::vector<HistoryEntry> h;
     std::vector<std::string> metrics;
     if (glob.empty()) {
-      metrics = store.gatedMetrics(h.back().runId, k.suite, k.scenario);
+      // Only the newest run's gated metrics, of the hundred and more a run holds: reading every
+      // metric of 1,000 runs cost 330 ms a scenario (service_bench).
+      const std::vector<std::string> none;
+      std::vector<HistoryEntry> newest = store.history(k, 1, "", false, &none);
+      if (newest.empty()) continue;
+      metrics = store.gatedMetrics(newest.back().runId, k.suite, k.scenario);
+      h = store.history(k, runs, "", false, &metrics);
     } else {
+      h = store.history(k, runs);
+      if (h.empty()) continue;
       for (const auto& [m, v] : h.back().metrics) metrics.push_back(m);
     }
     for (auto& [name, points] : seriesFrom(h, metrics))
