@@ -171,7 +171,7 @@ components:
     Series:
       allOf: [{$ref: "#/components/schemas/SeriesKey"}]
       unevaluatedProperties: false
-      required: [series, points, findings]
+      required: [series, points, gates, findings]
       properties:
         series: {type: string}
         points:
@@ -180,7 +180,19 @@ components:
             type: object
             additionalProperties: false
             required: [run, start, value]
-            properties: {run: {type: string}, start: {type: string}, value: {type: number}}
+            properties:
+              run: {type: string}
+              start: {type: string}
+              value: {type: number}
+              spread: {type: number, minimum: 0, description: "the metric's standard deviation over the run's seed offsets, where it had several"}
+        gates:
+          type: array
+          description: the newest run's gates on this series; a cost gate's threshold is a relative minimum change
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, comparison, threshold]
+            properties: {name: {type: string}, comparison: {enum: ["<=", "<", ">=", ">", baseline]}, threshold: {type: number}}
         findings: {type: array, items: {$ref: "#/components/schemas/Finding"}}
     UploadResult:
       type: object

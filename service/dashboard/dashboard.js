@@ -235,7 +235,9 @@ async function scenarioView(root, [suite, name], params) {
                           [["branch", "branch"], ["device", "device"], ["metric", "series (glob)"], ["runs", "runs", "200"]], params);
   const card = el("section", { class: "card" }, el("h2", {}, suite + " / " + name), form,
                   el("p", { class: "legend" }, "Each point is a run (click: its report). ", el("span", { class: "step" }, "┆ a step"),
-                     " at the first run after it, with the levels on either side; ", el("span", { class: "drift" }, "╱ a drift"), " over the runs it spans."));
+                     " at the first run after it, with the levels on either side; ", el("span", { class: "drift" }, "╱ a drift"), " over the runs it spans; ",
+                     el("span", { class: "threshold" }, "– – a gate's level"), " (a cost gate's: its minimum change above the median in view); ",
+                     el("span", { class: "spread" }, "▒ the seed spread"), " (± one standard deviation over the run's seed offsets)."));
   root.append(card);
   const p = Object.fromEntries(params);
   const all = await getJson("api/series" + query({ suite, scenario: globEscape(name), runs: p.runs || 200, branch: p.branch, device: p.device, metric: p.metric }));
@@ -255,13 +257,31 @@ async function scenarioView(root, [suite, name], params) {
   }
 }
 
+// Where a gate on the series fails, as a level to draw: a fixed threshold where it is one; for a cost
+// gate, its minimum change above the median of the runs in view (the gate also needs the run outside
+// the history's spread, docs/harness.md). A quality gate against a baseline has no fixed level.
+function gateLevels(s) {
+  const absolute = { "<=": "≤", "<": "<", ">=": "≥", ">": ">" };
+  const values = s.points.map((p) => p.value).sort((a, b) => a - b);
+  const median = values.length ? (values[(values.length - 1) >> 1] + values[values.length >> 1]) / 2 : NaN;
+  return (s.gates || []).flatMap((g) => {
+    if (absolute[g.comparison]) return [{ gate: g.name, value: g.threshold, label: g.name + " " + absolute[g.comparison] + " " + num(g.threshold) }];
+    if (g.comparison === "baseline" && s.series.startsWith("pass_ms/") && isFinite(median))
+      return [{ gate: g.name, value: median * (1 + g.threshold), label: g.name + ": median +" + Math.round(g.threshold * 100) + "%" }];
+    return [];
+  });
+}
+
 // One series as an SVG line over its runs, evenly spaced (run order, not time: nights missed by CI
-// would otherwise squeeze the runs around them), with its findings drawn where they lie.
+// would otherwise squeeze the runs around them), with its gates' levels, the seed spread as a band
+// where the runs had several seed offsets, and its findings drawn where they lie.
 function chart(s) {
   const W = 560, H = 190, L = 58, R = 12, T = 16, B = 28;
   const pts = s.points, n = pts.length, at = new Map(pts.map((p, i) => [p.run, i]));
   const shown = s.findings.filter((f) => at.has(f.run) && at.has(f.first_run) && at.has(f.last_run));
-  const values = pts.map((p) => p.value).concat(shown.flatMap((f) => [f.before, f.after])).filter(isFinite);
+  const levels = gateLevels(s), spread = pts.map((p, i) => [i, p]).filter(([, p]) => isFinite(p.spread));
+  const values = pts.map((p) => p.value).concat(shown.flatMap((f) => [f.before, f.after]), levels.map((l) => l.value),
+                                                spread.flatMap(([, p]) => [p.value - p.spread, p.value + p.spread])).filter(isFinite);
   let lo = Math.min(...values), hi = Math.max(...values);
   const pad = hi > lo ? (hi - lo) * 0.08 : Math.abs(hi) * 0.05 || 1;
   lo -= pad;
@@ -276,6 +296,14 @@ function chart(s) {
     g.append(svg("text", { x: L, y: H - 8 }, when(pts[0].start).slice(0, 10)));
     if (n > 1) g.append(svg("text", { x: W - R, y: H - 8, "text-anchor": "end" }, when(pts[n - 1].start).slice(0, 10)));
   }
+  if (spread.length) {
+    const upper = spread.map(([i, p]) => f1(x(i)) + " " + f1(y(p.value + p.spread)));
+    const lower = spread.slice().reverse().map(([i, p]) => f1(x(i)) + " " + f1(y(p.value - p.spread)));
+    g.append(svg("path", { class: "spread", d: "M" + upper.join(" L") + " L" + lower.join(" L") + " Z" }));
+  }
+  for (const l of levels)
+    g.append(svg("line", { class: "threshold", x1: L, y1: f1(y(l.value)), x2: W - R, y2: f1(y(l.value)), "data-gate": l.gate }),
+             svg("text", { class: "threshold-label", x: W - R - 2, y: f1(y(l.value) - 3), "text-anchor": "end" }, l.label));
   for (const f of shown) {
     const a = at.get(f.first_run), b = at.get(f.last_run), i = at.get(f.run), tag = { "data-kind": f.kind, "data-run": f.run };
     if (f.kind === "step") {
@@ -406,6 +434,13 @@ async function selfTest() {
           if (fig.sbSeries.points.some((p) => p.run === f.run) && !fig.querySelector('line[data-kind="' + f.kind + '"][data-run="' + CSS.escape(f.run) + '"]'))
             problems.push(fig.dataset.series + ": its " + f.kind + " at run " + f.run + " has no marker");
       if (step) check(root.querySelector("line.cp-step"), "the data has a step but no chart marks one");
+      for (const fig of figures) {
+        for (const l of gateLevels(fig.sbSeries))
+          if (!fig.querySelector('line.threshold[data-gate="' + CSS.escape(l.gate) + '"]')) problems.push(fig.dataset.series + ": has no line for its gate " + l.gate);
+        if (fig.sbSeries.points.some((p) => isFinite(p.spread)) && !fig.querySelector("path.spread"))
+          problems.push(fig.dataset.series + ": its runs have a seed spread but it has no seed-spread band");
+      }
+      notes.push(root.querySelectorAll("line.threshold").length + " threshold lines, " + root.querySelectorAll("path.spread").length + " seed-spread bands");
       const point = root.querySelector("circle.point");
       check(point, "no chart has a point to click");
       if (point) {

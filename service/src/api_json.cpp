@@ -59,13 +59,19 @@ Json findingsJson(const std::vector<store::Finding>& findings) {
   return out;
 }
 
-Json seriesJson(const store::SeriesKey& k, const std::string& series, const std::vector<store::SeriesPoint>& points,
-                const std::vector<store::Finding>& findings) {
-  Json j = keyJson(k);
-  j["series"] = series;
+Json seriesJson(const store::KeyedSeries& s, const std::vector<store::Finding>& findings) {
+  Json j = keyJson(s.key);
+  j["series"] = s.name;
   Json values = Json::array();
-  for (const store::SeriesPoint& p : points) values.push_back({{"run", p.runId}, {"start", p.start}, {"value", p.value}});
+  for (const store::SeriesPoint& p : s.points) {
+    Json v{{"run", p.runId}, {"start", p.start}, {"value", p.value}};
+    if (p.spread) v["spread"] = *p.spread;
+    values.push_back(std::move(v));
+  }
   j["points"] = values;
+  Json gates = Json::array();
+  for (const store::GateThreshold& g : s.gates) gates.push_back({{"name", g.name}, {"comparison", g.comparison}, {"threshold", g.threshold}});
+  j["gates"] = gates;
   j["findings"] = findingsJson(findings);
   return j;
 }

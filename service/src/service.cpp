@@ -119,7 +119,7 @@ struct Service::Impl {
       std::vector<store::Finding> mine;
       for (const store::Finding& x : findings)
         if (x.series == s.name && x.key == s.key) mine.push_back(x);
-      out.push_back(seriesJson(s.key, s.name, s.points, mine));
+      out.push_back(seriesJson(s, mine));
     }
     return {200, out.dump()};
   }

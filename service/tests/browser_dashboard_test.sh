@@ -3,10 +3,11 @@
 # runs made from reports/tests/data/golden_report.json (the shadow pass three times slower from the
 # 7th, so the store finds a step; the 2nd without report.html) are uploaded over HTTP, then headless
 # Chromium opens /#selftest, where the page's own script checks that the runs table has rows, that a
-# chart drew its line and marks each finding, that clicking a point opens its run, that every finding
-# is listed, and that no error or console.error happened. Chromium's own log must hold no console
+# chart drew its line, marks each finding, draws each gate's level and the seed spread as a band, that
+# clicking a point opens its run, that every finding is listed, and that no error or console.error
+# happened. Chromium's own log must hold no console
 # message either. Then the self-test must FAIL on an empty store, and on the same data through a
-# proxy serving a dashboard.js whose step marker, or whose click on a point, is broken, so a pass
+# proxy serving a dashboard.js whose step marker, click on a point, gate level or seed band is broken, so a pass
 # means something. The screenshot (dashboard.png) stays in WORK as the test's artefact.
 # Usage: browser_dashboard_test.sh SHADOWBENCH_BINARY REPO_ROOT WORK_DIR
 set -euo pipefail
@@ -71,6 +72,11 @@ for i in range(12):
             if g.get("value") is not None:
                 g["value"] *= (1 + 0.04 * i) * (1 + rng.uniform(-0.003, 0.003))
                 s.setdefault("metrics", {})[g["metric"]] = g["value"]
+                # Runs over several seed offsets record the metric's spread: the chart's band.
+                s.setdefault("metric_spread", {})[g["metric"]] = 0.05 * g["value"]
+        if shadows:  # a cost gate on the pass: its chart draws the gate's minimum change
+            s["gates"].append({"name": "cost-shadows", "metric": "pass_ms/shadows", "comparison": "baseline", "threshold": 0.1,
+                               "value": shadows["median_ms"], "status": "skipped", "reason": "no baseline"})
     parts = [("report", "report.json", "application/json", json.dumps(r))]
     if i != 1:
         parts.append(("artefact", "report.html", "text/html", "<!DOCTYPE html><title>%s</title><h1>run %s</h1>" % (run["id"], run["id"])))
@@ -108,6 +114,7 @@ grep -q 'data-verdict="pass"' "$work/dashboard.dom.html" || { echo "the dashboar
 if grep -E 'CONSOLE|Uncaught' "$work/dashboard.dom.html.log"; then echo "the dashboard wrote to the console" >&2; exit 1; fi
 grep -q '12 runs, 11 report links' "$work/dashboard.dom.html" || { echo "expected 12 runs, 11 of them with report.html" >&2; exit 1; }
 grep -qE '[1-9][0-9]* step markers, [1-9][0-9]* drift markers' "$work/dashboard.dom.html" || { echo "no step or no drift marker drawn" >&2; exit 1; }
+grep -qE '[2-9][0-9]* threshold lines, [1-9][0-9]* seed-spread bands' "$work/dashboard.dom.html" || { echo "no threshold line or no seed-spread band drawn" >&2; exit 1; }
 browse "$work/screenshot.out" --screenshot="$work/dashboard.png" --window-size=1400,1800 "$url/#scenario/smoke/jitter-flicker"
 [[ -s $work/dashboard.png ]] || { echo "no screenshot" >&2; exit 1; }
 
@@ -156,5 +163,7 @@ EOF
 }
 broken broken-step 's/class: "cp-step"/class: "cp-gone"/' 'the data has a step but no chart marks one'
 broken broken-click 's/^      openRun(p.run);$//' 'clicking a chart point did nothing'
+broken broken-threshold 's/class: "threshold", x1/class: "threshold-gone", x1/' 'has no line for its gate'
+broken broken-band 's/class: "spread", d:/class: "spread-gone", d:/' 'has no seed-spread band'
 
 echo "the dashboard passes in Chromium: $bytes bytes (page, script, styles); /#selftest took ${took_ms} ms in Chromium, start to exit; screenshot: $work/dashboard.png"

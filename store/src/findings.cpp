@@ -166,6 +166,15 @@ std::vector<Finding> Store::findings(const FindingFilter& f) const {
   return out;
 }
 
+std::vector<GateThreshold> Store::gateThresholds(const std::string& runId, const std::string& suite, const std::string& scenario) const {
+  std::vector<GateThreshold> out;
+  for (const Row& g : mDb->query("SELECT g.gate, g.metric, g.comparison, g.threshold FROM gates g JOIN scenarios s ON s.id = g.scenario_id "
+                                 "WHERE s.run_id = $1 AND s.suite = $2 AND s.name = $3 AND g.control = '' ORDER BY g.gate",
+                                 {runId, suite, scenario}))
+    out.push_back({g.text(0), g.text(1), g.text(2), g.real(3)});
+  return out;
+}
+
 std::vector<std::string> Store::gatedMetrics(const std::string& runId, const std::string& suite, const std::string& scenario) const {
   std::vector<std::string> out;
   for (const Row& g : mDb->query("SELECT DISTINCT g.metric FROM gates g JOIN scenarios s ON s.id = g.scenario_id WHERE s.run_id = $1 "

@@ -16,8 +16,7 @@ using Json = nlohmann::ordered_json;
 Json runJson(const store::StoredRun& r);
 Json findingJson(const store::Finding& f);
 Json findingsJson(const std::vector<store::Finding>& findings);
-// One series: its key, name, values oldest first, and its findings.
-Json seriesJson(const store::SeriesKey& k, const std::string& series, const std::vector<store::SeriesPoint>& points,
-                const std::vector<store::Finding>& findings);
+// One series: its key, name, values oldest first (with their seed spread), its gates, its findings.
+Json seriesJson(const store::KeyedSeries& s, const std::vector<store::Finding>& findings);
 
 }  // namespace sb::service

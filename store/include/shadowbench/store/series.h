@@ -9,6 +9,7 @@
 #include "shadowbench/store/store.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct SeriesPoint {
   std::string runId;
   std::string start;
   double value = 0.0;
+  std::optional<double> spread;  // a metric's spread over the run's seed offsets, where it had several
 };
 
 std::string passSeries(const std::string& pass);
@@ -36,6 +38,7 @@ struct KeyedSeries {
   SeriesKey key;
   std::string name;
   std::vector<SeriesPoint> points;
+  std::vector<GateThreshold> gates;  // the newest run's gates on this series
 };
 std::vector<KeyedSeries> listSeries(const Store& store, FindingFilter filter, size_t runs, const std::string& device = "");
 

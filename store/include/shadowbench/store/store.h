@@ -61,6 +61,11 @@ struct HistoryEntry {
   std::map<std::string, double> workloadMs;  // the run's machine workload (harness/machine_workload.h)
 };
 
+struct GateThreshold {
+  std::string name, metric, comparison;
+  double threshold = 0.0;
+};
+
 // What the history analysis found in one series (docs/history.md).
 enum class FindingKind { Step, Drift };
 const char* toString(FindingKind k);
@@ -149,6 +154,8 @@ class Store {
   std::vector<Finding> findings(const FindingFilter& f = {}) const;
   // The metrics the scenario's own gates (not its controls') read in that run.
   std::vector<std::string> gatedMetrics(const std::string& runId, const std::string& suite, const std::string& scenario) const;
+  // Those gates themselves (name, metric, comparison, threshold), for charts that draw them.
+  std::vector<GateThreshold> gateThresholds(const std::string& runId, const std::string& suite, const std::string& scenario) const;
   // The series keys (exact) complete runs hold, matching the filter's suite, scenario and branch.
   std::vector<SeriesKey> seriesKeys(const FindingFilter& f = {}) const;
 
