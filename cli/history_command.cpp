@@ -45,7 +45,7 @@ std::string describe(const store::Finding& f) {
   char p[32];
   std::snprintf(p, sizeof p, "%.2g", f.pValue);
   if (f.kind == store::FindingKind::Step)
-    return "step at run " + f.runId + " (" + f.runStart + "): " + number(f.before) + " -> " + number(f.after) + percent(f.relative) +
+    return "step at run " + f.runId + " (" + f.runStart + (f.runCommit.empty() ? "" : ", commit " + f.runCommit.substr(0, 12)) + "): " + number(f.before) + " -> " + number(f.after) + percent(f.relative) +
            ", p = " + p + ", runs " + f.firstRunId + " .. " + f.lastRunId;
   return "drift over runs " + f.runId + " .. " + f.lastRunId + ": " + number(*f.slopePerRun) + " per run" +
          percent(f.relativeSlopePerRun) + ", " + number(f.before) + " -> " + number(f.after) + ", p = " + p;

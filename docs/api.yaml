@@ -152,12 +152,13 @@ components:
     Finding:
       allOf: [{$ref: "#/components/schemas/SeriesKey"}]
       unevaluatedProperties: false
-      required: [series, kind, run, run_start, first_run, last_run, before, after, absolute, relative, p_value, slope_per_run, relative_slope_per_run, found_by]
+      required: [series, kind, run, run_start, run_commit, first_run, last_run, before, after, absolute, relative, p_value, slope_per_run, relative_slope_per_run, found_by]
       properties:
         series: {type: string}
         kind: {enum: [step, drift]}
         run: {type: string, description: "a step: the first run after it; a drift: the first run it spans"}
         run_start: {type: string}
+        run_commit: {type: string, description: that run's commit}
         first_run: {type: string}
         last_run: {type: string}
         before: {type: number}

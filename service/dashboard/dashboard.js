@@ -344,7 +344,7 @@ async function changesView(root, args, params) {
   const found = await getJson("api/changes" + query(Object.fromEntries(params)));
   if (found.length === 0) return card.append(el("p", { class: "muted" }, "The history analysis found no step or drift."));
   const [tab, tbody] = table(["kind", "scenario", "series", "size", "before → after", "p-value", "run (first after a step, first of a drift)",
-                              "start (UTC)", "branch · device"]);
+                              "commit", "start (UTC)", "branch · device"]);
   for (const f of found.slice().reverse()) {  // newest first: the API answers oldest first
     const size = f.kind === "drift" ? percent(f.relative_slope_per_run) + "/run (" + percent(f.relative) + ")" : percent(f.relative);
     const run = el("a", { href: "#run/" + enc(f.run), class: "mono" }, f.run);
@@ -357,7 +357,8 @@ async function changesView(root, args, params) {
                     el("td", {}, el("a", { href: "#scenario/" + enc(f.suite) + "/" + enc(f.scenario) }, f.suite + "/" + f.scenario)),
                     el("td", { class: "mono" }, f.series), el("td", { class: "num" }, size),
                     el("td", { class: "num" }, num(f.before) + " → " + num(f.after)), el("td", { class: "num" }, pValue(f.p_value)),
-                    el("td", {}, run), el("td", { class: "num" }, when(f.run_start)), el("td", {}, f.branch + " · " + f.device)));
+                    el("td", {}, run), el("td", { class: "mono" }, (f.run_commit || "").slice(0, 12)), el("td", { class: "num" }, when(f.run_start)),
+                    el("td", {}, f.branch + " · " + f.device)));
   }
   card.append(tab);
 }

@@ -40,6 +40,7 @@ Json findingJson(const store::Finding& f) {
                 {"kind", toString(f.kind)},
                 {"run", f.runId},
                 {"run_start", f.runStart},
+                {"run_commit", f.runCommit},
                 {"first_run", f.firstRunId},
                 {"last_run", f.lastRunId},
                 {"before", f.before},

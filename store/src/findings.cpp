@@ -136,7 +136,7 @@ std::vector<Finding> Store::findings(const FindingFilter& f) const {
   const std::vector<Row> rows = mDb->query(
       "SELECT f.suite, f.scenario, f.branch, f.device, f.driver_version, f.mesa_version, f.cpu_model, f.series, f.kind, f.run_id, "
       "r.started_at, f.first_run_id, f.last_run_id, f.before_value, f.after_value, f.absolute_change, f.relative_change, f.p_value, f.slope, "
-      "f.relative_slope, f.found_by FROM findings f JOIN runs r ON r.id = f.run_id JOIN runs l ON l.id = f.last_run_id "
+      "f.relative_slope, f.found_by, r.commit_sha FROM findings f JOIN runs r ON r.id = f.run_id JOIN runs l ON l.id = f.last_run_id "
       "WHERE (CAST($1 AS TEXT) = '' OR f.suite = $1) AND (CAST($2 AS TEXT) = '' OR f.branch = $2) "
       "AND (CAST($3 AS TEXT) = '' OR (f.kind = 'step' AND r.started_at > $3) OR (f.kind = 'drift' AND l.started_at > $3)) "
       "AND (CAST($4 AS TEXT) = '' OR (f.kind = 'step' AND r.run_group = $4) OR (f.kind = 'drift' AND l.run_group = $4)) "
@@ -161,6 +161,7 @@ std::vector<Finding> Store::findings(const FindingFilter& f) const {
     x.slopePerRun = row.optionalReal(18);
     x.relativeSlopePerRun = row.optionalReal(19);
     x.foundBy = row.text(20);
+    x.runCommit = row.text(21);
     out.push_back(std::move(x));
   }
   return out;

@@ -76,6 +76,7 @@ struct Finding {
   FindingKind kind = FindingKind::Step;
   std::string runId;       // a step: the first run after it; a drift: the first run it spans
   std::string runStart;    // that run's start
+  std::string runCommit;   // and its commit (read with the finding; not stored with it)
   std::string firstRunId;  // the runs the test compared, first and last
   std::string lastRunId;
   double before = 0.0, after = 0.0;  // a step: the means on either side; a drift: the line at its ends
