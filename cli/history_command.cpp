@@ -26,6 +26,7 @@ struct HistoryOptions {
   bool reanalyse = false;
   size_t window = store::AnalysisOptions{}.window;
   double alpha = store::AnalysisOptions{}.series.changePoints.alpha;
+  double driftAlpha = store::AnalysisOptions{}.series.drift.alpha;
 };
 
 std::string number(double v) {
@@ -82,6 +83,7 @@ int history(const HistoryOptions& o) {
       store::AnalysisOptions a;
       a.window = o.window;
       a.series.changePoints.alpha = o.alpha;
+      a.series.drift.alpha = o.driftAlpha;
       reanalyse(*s, a);
     }
     std::vector<store::Finding> findings = s->findings(o.filter);
@@ -131,9 +133,16 @@ Command addHistoryCommand(CLI::App& app) {
   sub->add_option("--runs", o->runs, "How many of each series' latest values to print (default 20)")->check(CLI::Range(1, 100000));
   sub->add_flag("--findings-only", o->findingsOnly, "Print the findings, not the series");
   sub->add_flag("--json", o->json, "Print the findings as a JSON array (docs/history.md), not the series");
-  sub->add_flag("--reanalyse", o->reanalyse, "Analyse every complete run again first, oldest first, with --window and --alpha");
-  sub->add_option("--window", o->window, "With --reanalyse: runs per analysis window (default 60)")->check(CLI::Range(2, 100000));
-  sub->add_option("--alpha", o->alpha, "With --reanalyse: each change point's significance level (default 0.0005)")->check(CLI::Range(1e-12, 0.5));
+  CLI::Option* reanalyse =
+      sub->add_flag("--reanalyse", o->reanalyse, "Analyse every complete run again first, oldest first, with --window, --alpha and --drift-alpha");
+  // Each needs --reanalyse: without it nothing is analysed, and a setting must not be taken and ignored.
+  sub->add_option("--window", o->window, "With --reanalyse: runs per analysis window (default 60)")->check(CLI::Range(2, 100000))->needs(reanalyse);
+  sub->add_option("--alpha", o->alpha, "With --reanalyse: each change point's significance level (default 0.00002)")
+      ->check(CLI::Range(1e-12, 0.5))
+      ->needs(reanalyse);
+  sub->add_option("--drift-alpha", o->driftAlpha, "With --reanalyse: each drift's significance level (default 0.0001)")
+      ->check(CLI::Range(1e-12, 0.5))
+      ->needs(reanalyse);
   return {sub, [o] { return history(*o); }};
 }
 

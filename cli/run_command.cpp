@@ -35,6 +35,7 @@ struct RunCommandOptions {
   size_t baselineRuns = kDefaultBaselineRuns;
   std::optional<size_t> analysisWindow;  // the store's history analysis (docs/history.md)
   std::optional<double> analysisAlpha;
+  std::optional<double> analysisDriftAlpha;
   IdentityOptions identity;
   EngineOptions engines;
 };
@@ -126,8 +127,9 @@ int runRun(const RunCommandOptions& o) {
   std::filesystem::create_directories(out);
   ro.outDir = out;
 
-  if ((o.analysisWindow || o.analysisAlpha) && storeUri(o.store).empty()) {
-    std::cerr << "error: --analysis-" << (o.analysisWindow ? "window" : "alpha") << ": the history analysis runs in a store: give --store URI or set SHADOWBENCH_STORE\n";
+  if ((o.analysisWindow || o.analysisAlpha || o.analysisDriftAlpha) && storeUri(o.store).empty()) {
+    std::cerr << "error: --analysis-" << (o.analysisWindow ? "window" : o.analysisAlpha ? "alpha" : "drift-alpha")
+              << ": the history analysis runs in a store: give --store URI or set SHADOWBENCH_STORE\n";
     return kExitBadInput;
   }
   if (o.baselineFromStore && storeUri(o.store).empty()) {
@@ -162,6 +164,7 @@ int runRun(const RunCommandOptions& o) {
   store::AnalysisOptions analysis;
   if (o.analysisWindow) analysis.window = *o.analysisWindow;
   if (o.analysisAlpha) analysis.series.changePoints.alpha = *o.analysisAlpha;
+  if (o.analysisDriftAlpha) analysis.series.drift.alpha = *o.analysisDriftAlpha;
   if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string(), analysis));
   SinkList sink(sinks);
   // The suite's cost gates share its family-wise significance level (history_gate.h).
@@ -207,6 +210,8 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--analysis-window", o->analysisWindow, "With a store: runs each series' change points and drift are found over (default 60)")
       ->check(CLI::Range(2, 100000));
   sub->add_option("--analysis-alpha", o->analysisAlpha, "With a store: each change point's significance level (default 0.00002, docs/history.md)")
+      ->check(CLI::Range(1e-12, 0.5));
+  sub->add_option("--analysis-drift-alpha", o->analysisDriftAlpha, "With a store: each drift's significance level (default 0.0001, docs/history.md)")
       ->check(CLI::Range(1e-12, 0.5));
   sub->add_option("--branch", o->identity.branch, "The branch the run is from (default: the CI's variables, else git)");
   sub->add_option("--run-group", o->identity.group, "Ties the shards of one run together (default: $SHADOWBENCH_RUN_GROUP, the CI's pipeline id, else the run's id)");

@@ -1,6 +1,7 @@
 // Drift (drift.h): Mann-Kendall and Theil-Sen checked by hand, the edge cases, and the false-alarm
 // rate docs/history.md quotes, measured on seeded Gaussian noise.
 #include "shadowbench/store/drift.h"
+#include "shadowbench/store/store.h"
 
 #include <gtest/gtest.h>
 
@@ -133,6 +134,40 @@ TEST(DriftPower, HalfAPercentPerRun) {
   }
   report("drift0.5pct_found", found / double(kTrials));
   EXPECT_GE(found / double(kTrials), 0.60);
+}
+
+// The store's stricter drift level (store.h): over ~200 series a run, false drifts must stay rare,
+// and a drift of 1% a run over 30 runs must still be found.
+TEST(StoreDrift, FlatSeriesAtTheStoresLevel) {
+  constexpr int kTrials = 20000;
+  std::mt19937_64 rng(79);
+  std::normal_distribution<double> n(0.0, 1.0);
+  DriftOptions o;
+  o.alpha = kStoreDriftAlpha;
+  int alarms = 0;
+  for (int t = 0; t < kTrials; ++t) {
+    std::vector<double> v;
+    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.05 * n(rng)));
+    alarms += findDrift(v, o).has_value();
+  }
+  report("store_flat30_false_drift", alarms / double(kTrials));
+  EXPECT_LE(alarms / double(kTrials), 0.0002) << "at most 0.02% of windows: 0.04 false drifts a run over 200 series";
+}
+
+TEST(StoreDrift, OnePercentPerRunAtTheStoresLevel) {
+  constexpr int kTrials = 4000;
+  std::mt19937_64 rng(80);
+  std::normal_distribution<double> n(0.0, 1.0);
+  DriftOptions o;
+  o.alpha = kStoreDriftAlpha;
+  int found = 0;
+  for (int t = 0; t < kTrials; ++t) {
+    std::vector<double> v;
+    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.01 * i) * (1.0 + 0.05 * n(rng)));
+    found += findDrift(v, o).has_value();
+  }
+  report("store_drift1pct_found", found / double(kTrials));
+  EXPECT_GE(found / double(kTrials), 0.95);
 }
 
 }  // namespace

@@ -93,9 +93,16 @@ struct Finding {
 // is stricter than the library's per-series default: a nightly run adds a value to about 200
 // series, and at 0.00002 they raise about 0.04 false change points a run between them (0.0005
 // would raise one every other run), while a 20% step is still found within 5 runs in 96% of cases.
+// Its drift level likewise: at the library's 0.001, 0.06% of flat 30-run windows show a false drift,
+// about 0.1 a run over 200 series; at 0.0001 none did in 20,000 windows, and a drift of 1% a run
+// over 30 runs in 5% noise is still found in 99% (store/tests/test_drift.cpp).
 constexpr double kStoreChangePointAlpha = 0.00002;
+constexpr double kStoreDriftAlpha = 0.0001;
 struct AnalysisOptions {
-  AnalysisOptions() { series.changePoints.alpha = kStoreChangePointAlpha; }
+  AnalysisOptions() {
+    series.changePoints.alpha = kStoreChangePointAlpha;
+    series.drift.alpha = kStoreDriftAlpha;
+  }
   size_t window = 60;
   SeriesAnalysisOptions series;
 };
