@@ -26,6 +26,10 @@ class VulkanEngine : public RendererEngine {
     mScene = &scene;
   }
 
+  std::map<std::string, double> renderForTiming(uint32_t frame) override {
+    return mRenderer.renderFrame(*mScenario, *mScene, frame).passMs;
+  }
+
   RenderedFrame render(uint32_t frame) override {
     FrameResult f = mRenderer.renderFrame(*mScenario, *mScene, frame);
     RenderedFrame out;
@@ -67,8 +71,12 @@ class EmbreeEngine : public ReferenceEngine {
     std::string key = reference::referenceKey(scenario);
     auto it = mEntries.find(key);
     if (it == mEntries.end()) it = mEntries.emplace(key, mCache.get(scenario)).first;
+    // A scenario's controls, seed offsets and curves ask for the same frames again, one after the
+    // other: the latest key's decoded frames are kept, so each EXR is read once per scenario.
+    if (key != mDecodedKey) mDecoded.clear(), mDecodedKey = key;
+    if (auto d = mDecoded.find(frame); d != mDecoded.end()) return d->second;
     for (const reference::FrameFiles& f : it->second.frames) {
-      if (f.frame == frame) return {readExr(f.exr), it->second.fromCache};
+      if (f.frame == frame) return mDecoded.emplace(frame, ReferenceFrame{readExr(f.exr), it->second.fromCache}).first->second;
     }
     throw std::runtime_error("the reference of " + scenario.name + " has no frame " + std::to_string(frame));
   }
@@ -87,6 +95,8 @@ class EmbreeEngine : public ReferenceEngine {
  private:
   reference::ReferenceCache mCache;
   std::map<std::string, reference::CacheEntry> mEntries;
+  std::string mDecodedKey;
+  std::map<uint32_t, ReferenceFrame> mDecoded;
   std::string mRendererKey;
   std::unique_ptr<reference::ReferenceRenderer> mRenderer;
 };

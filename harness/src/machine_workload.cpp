@@ -40,10 +40,10 @@ std::map<std::string, double> measureMachineWorkload(RendererEngine& renderer, c
   renderer.begin(s, scene);
   std::vector<double> frames;
   for (uint32_t k = 0; k < kWarmupFrames + kTimedFrames; ++k) {
-    RenderedFrame f = renderer.render(0);
+    const std::map<std::string, double> passMs = renderer.renderForTiming(0);
     if (k < kWarmupFrames) continue;
     double ms = 0.0;
-    for (const auto& [pass, t] : f.passMs) ms += t;
+    for (const auto& [pass, t] : passMs) ms += t;
     frames.push_back(ms);
   }
   out[kWorkloadRenderer] = lowerQuartile(frames);

@@ -45,7 +45,7 @@ Measurements renderScenario(const Scenario& s, const Scene& scene, RendererEngin
     deadline.check("frame " + std::to_string(k));
   }
   for (uint32_t k = 0; k < request.timingOnly; ++k) {
-    m.timingOnlyPassMs.push_back(renderer.render((request.frames + k) % s.frames).passMs);
+    m.timingOnlyPassMs.push_back(renderer.renderForTiming((request.frames + k) % s.frames));
     deadline.check("timing frame " + std::to_string(request.frames + k));
   }
   // After the timed frames, not among them: state a renderer carries from frame to frame (history,

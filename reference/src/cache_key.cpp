@@ -64,8 +64,7 @@ std::set<fs::path> gltfDependencies(const fs::path& file, const std::string& byt
 }
 
 void addFile(nlohmann::ordered_json& assets, const fs::path& file) {
-  const std::string bytes = readFileBytes(file);
-  assets.push_back({{"file", file.filename().string()}, {"hash", hashBytes(bytes)}});
+  assets.push_back({{"file", file.filename().string()}, {"hash", hashFile(file)}});
 }
 
 }  // namespace

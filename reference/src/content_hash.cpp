@@ -4,9 +4,11 @@
 
 #include <OpenImageIO/hash.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <iterator>
+#include <map>
+#include <mutex>
 
 namespace sb::reference {
 
@@ -21,9 +23,39 @@ std::string hashBytes(std::string_view bytes) {
 }
 
 std::string readFileBytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(file.string(), "", "cannot read the file");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // One read of the whole file: a character at a time took most of a cached reference's time.
+  const std::streamoff size = in.tellg();
+  std::string bytes(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.seekg(0);
+  if (!bytes.empty() && !in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw InputError(file.string(), "", "cannot read the file");
+  return bytes;
+}
+
+std::string hashFile(const fs::path& file) {
+  struct Seen {
+    uintmax_t size;
+    fs::file_time_type modified;
+    std::string hash;
+  };
+  static std::mutex mutex;
+  static std::map<std::string, Seen> seen;
+  std::error_code ec;
+  const fs::path at = fs::absolute(file, ec);
+  const uintmax_t size = fs::file_size(at, ec);
+  const fs::file_time_type modified = ec ? fs::file_time_type{} : fs::last_write_time(at, ec);
+  if (ec) return hashBytes(readFileBytes(file));  // names the file in the error
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = seen.find(at.string());
+    if (it != seen.end() && it->second.size == size && it->second.modified == modified) return it->second.hash;
+  }
+  std::string hash = hashBytes(readFileBytes(file));
+  std::lock_guard<std::mutex> lock(mutex);
+  seen[at.string()] = {size, modified, hash};
+  return hash;
 }
 
 }  // namespace sb::reference

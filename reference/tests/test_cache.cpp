@@ -2,6 +2,9 @@
 // asset bytes), damaged entries (corrupted, truncated, missing files, bad manifest) rendered again.
 #include "shadowbench/reference/reference_cache.h"
 
+#include "content_hash.h"
+#include "shadowbench/vocabulary/diagnostics.h"
+
 #include "shadowbench/image/channel_image.h"
 #include "shadowbench/scene/suite_parser.h"
 
@@ -155,6 +158,33 @@ TEST(CacheDirectory, FollowsXdgCacheHomeThenHome) {
   } else {
     ::unsetenv("XDG_CACHE_HOME");
   }
+}
+
+}  // namespace
+}  // namespace sb::reference
+
+namespace sb::reference {
+namespace {
+
+// Asset hashes are remembered per file while its size and modification time stay: a rewrite of the
+// same size is still seen once its time moves, and what is remembered is the file's real hash.
+TEST(HashFile, ARewrittenFileIsHashedAgain) {
+  const fs::path dir = fs::temp_directory_path() / ("sb-hashfile-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path file = dir / "asset.bin";
+  std::ofstream(file, std::ios::binary) << std::string(100, 'x');
+  const std::string first = hashFile(file);
+  EXPECT_EQ(first, hashBytes(std::string(100, 'x')));
+  EXPECT_EQ(hashFile(file), first);
+  const auto before = fs::last_write_time(file);
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << std::string(100, 'y');
+  fs::last_write_time(file, before + std::chrono::seconds(2));
+  EXPECT_EQ(hashFile(file), hashBytes(std::string(100, 'y')));
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << "";
+  EXPECT_EQ(readFileBytes(file), "");
+  EXPECT_EQ(hashFile(file), hashBytes("")) << "another size";
+  EXPECT_THROW(hashFile(dir / "missing"), InputError);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -38,6 +38,9 @@ class RendererEngine {
   // Prepares a scenario (builds its scene, uploads, compiles); frames of it follow.
   virtual void begin(const Scenario& scenario, const Scene& scene) = 0;
   virtual RenderedFrame render(uint32_t frame) = 0;
+  // A frame rendered only for its pass times (timing_frames): an engine may skip turning its
+  // buffers into images no metric reads.
+  virtual std::map<std::string, double> renderForTiming(uint32_t frame) { return render(frame).passMs; }
 };
 
 struct ReferenceFrame {
