@@ -126,11 +126,9 @@ int runMerge(const MergeOptions& o) {
   std::vector<ScenarioResult> results;
   for (auto& [sc, dir] : all) results.push_back(std::move(sc));
   run.exitCode = exitCodeFor(results);
-  ReportFilesSink report(out, run, HtmlOptions{o.out, "shadowbench", ""});
-  report.runBegin(run);
-  for (const ScenarioResult& r : results) report.scenarioDone(r);
-  report.runFinish(run);
-  std::cout << "merged " << results.size() << " scenarios from " << shards.size() << " shards (" << joinDistinct(ids) << ") into "
+  const size_t merged = results.size();
+  ReportFilesSink(out, run, HtmlOptions{o.out, "shadowbench", ""}).writeFinished(run, std::move(results));
+  std::cout << "merged " << merged << " scenarios from " << shards.size() << " shards (" << joinDistinct(ids) << ") into "
             << (out / "report.html").string() << "\n";
   return run.exitCode;
 }

@@ -73,26 +73,17 @@ class ConsoleAndReport : public ResultSink {
 };
 
 // A scenario's blessed baseline: --baseline, else baselines/ beside its suite.
-std::optional<StoredBaseline> folderBaseline(const std::vector<Suite>& suites, const std::string& baselineDir, const std::string& suite,
-                                             const std::string& scenario) {
-  for (const Suite& s : suites) {
-    if (s.name != suite) continue;
-    std::filesystem::path dir = baselineDir.empty() ? defaultBaselineDir(s.file) : std::filesystem::path(baselineDir);
-    if (auto b = loadBaseline(dir, suite, scenario)) return b;
-  }
-  return std::nullopt;
+std::optional<StoredBaseline> folderBaseline(const std::string& baselineDir, const Suite& suite, const Scenario& scenario) {
+  const std::filesystem::path dir = baselineDir.empty() ? defaultBaselineDir(suite.file) : std::filesystem::path(baselineDir);
+  return loadBaseline(dir, suite.name, scenario.name);
 }
 
 // A scenario's baseline from the store: its history on this branch, device and CPU model, reading
 // only the metrics its baseline gates name.
-BaselineScenario historyBaseline(const store::Store& s, const std::vector<Suite>& suites, const RunInfo& run, size_t runs,
-                                 const HistoryOptions& history, const std::string& suite, const std::string& scenario) {
-  store::SeriesKey key{suite, scenario, run.branch, run.device.name, run.cpuModel, run.device.driverVersion, run.device.mesaVersion};
-  std::vector<std::string> keys;
-  for (const Suite& su : suites)
-    if (su.name == suite)
-      for (const Scenario& sc : su.scenarios)
-        if (sc.name == scenario) keys = baselineMetricKeys(sc);
+BaselineScenario historyBaseline(const store::Store& s, const RunInfo& run, size_t runs, const HistoryOptions& history, const Suite& suite,
+                                 const Scenario& scenario) {
+  store::SeriesKey key{suite.name, scenario.name, run.branch, run.device.name, run.cpuModel, run.device.driverVersion, run.device.mesaVersion};
+  const std::vector<std::string> keys = baselineMetricKeys(scenario);
   return store::baselineFromHistory(s.history(key, runs, run.id, true, &keys), history);
 }
 
@@ -170,9 +161,9 @@ int runRun(const RunCommandOptions& o) {
   // The suite's cost gates share its family-wise significance level (history_gate.h).
   HistoryOptions history;
   history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
-  BaselineLookup baselines = [&](const std::string& suite, const std::string& scenario) -> std::optional<BaselineScenario> {
-    if (o.baselineFromStore) return historyBaseline(*resultStore, suites, ro.run, o.baselineRuns, history, suite, scenario);
-    std::optional<StoredBaseline> b = folderBaseline(suites, o.baseline, suite, scenario);
+  BaselineLookup baselines = [&](const Suite& suite, const Scenario& scenario) -> std::optional<BaselineScenario> {
+    if (o.baselineFromStore) return historyBaseline(*resultStore, ro.run, o.baselineRuns, history, suite, scenario);
+    std::optional<StoredBaseline> b = folderBaseline(o.baseline, suite, scenario);
     if (!b) return std::nullopt;
     BaselineScenario with = std::move(b->data);
     with.by = b->blessed.by;

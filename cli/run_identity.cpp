@@ -88,7 +88,7 @@ RunInfo runIdentity(const std::vector<std::string>& suiteFiles, const IdentityOp
   r.start = utcNow();
   r.id = r.start + "-" + hostName() + "-" + std::to_string(::getpid());
   r.group = !o.group.empty() ? o.group : groupFromEnvironment();
-  if (r.group.empty()) r.group = r.id;
+  r.group = r.groupOrId();
   r.suites = suiteFiles;
   r.suiteHash = suiteHash(suiteFiles);
   r.commit = firstEnv({"GITHUB_SHA", "CI_COMMIT_SHA", "BUILDKITE_COMMIT", "GIT_COMMIT"});

@@ -106,7 +106,7 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
             const BaselineLookup& baselines, const RunOptions& o, ScenarioResult& r) {
   Deadline deadline{Clock::now(), s.timeLimitS};
   Scene scene = buildScene(s);
-  std::optional<BaselineScenario> baseline = baselines ? baselines(suite.name, s.name) : std::nullopt;
+  std::optional<BaselineScenario> baseline = baselines ? baselines(suite, s) : std::nullopt;
   // Fixed seeds make plain reruns identical; runs over several seed offsets show each metric's
   // noise. The first offset's run is the one gated and reported.
   std::vector<MetricMap> perOffset;

@@ -175,7 +175,7 @@ TEST(Runner, CostGateAgainstABaselineCatchesAKnownDelay) {
   BaselineScenario base;
   for (int i = 0; i < 20; ++i) base.passes["shadows"].samplesMs.push_back(1.0 + 0.01 * (i % 5));
   base.passes["shadows"].medianMs = 1.02;
-  RunSummary sum = run({s}, r, {}, [&](const std::string&, const std::string&) { return std::optional(base); });
+  RunSummary sum = run({s}, r, {}, [&](const Suite&, const Scenario&) { return std::optional(base); });
   EXPECT_EQ(sum.results[0].gates[0].verdict, Verdict::Pass) << sum.results[0].gates[0].reason;
   // The control is judged against this run's healthy scenario: 2 ms more fails the cost gate.
   EXPECT_EQ(sum.results[0].controls[0].verdict, ControlVerdict::FailsAsExpected) << sum.results[0].controls[0].gates[0].reason;

@@ -23,6 +23,11 @@ void ReportFilesSink::runFinish(const RunInfo& run) {
   write();
 }
 
+void ReportFilesSink::writeFinished(const RunInfo& run, std::vector<ScenarioResult> results) {
+  mResults = std::move(results);
+  runFinish(run);
+}
+
 void ReportFilesSink::write() {
   auto start = std::chrono::steady_clock::now();
   // report.json first: it is the record; the others are views of it.

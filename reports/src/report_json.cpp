@@ -92,7 +92,7 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
     for (const auto& [part, s] : r.harnessSeconds) seconds[part] += s;
   auto orNull = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
   Json runJ{{"id", run.id},
-            {"group", run.group.empty() ? run.id : run.group},
+            {"group", run.groupOrId()},
             {"suites", run.suites},
             {"suite_hash", run.suiteHash},
             {"start", run.start},

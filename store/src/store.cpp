@@ -117,7 +117,7 @@ void Store::beginRun(const RunInfo& run, const std::string& runDir) {
     mDb->exec(
         "INSERT INTO runs (id, run_group, complete, suites, suite_hash, commit_sha, branch, device, driver, driver_version, mesa_version, host, "
         "cpu_model, shard, started_at, run_dir, shadowbench_version) VALUES ($1, $2, 0, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16)",
-        {run.id, run.group.empty() ? run.id : run.group, Json(run.suites).dump(), run.suiteHash, run.commit, run.branch, run.device.name,
+        {run.id, run.groupOrId(), Json(run.suites).dump(), run.suiteHash, run.commit, run.branch, run.device.name,
          run.device.driver, run.device.driverVersion, run.device.mesaVersion, run.host, run.cpuModel, run.shard, run.start, runDir,
          text(SHADOWBENCH_VERSION)});
     for (const auto& [workload, ms] : run.workloadMs)

@@ -107,67 +107,51 @@ TEST(Drift, RefusesNonFiniteValuesNamingTheIndex) {
   EXPECT_THROW(findDrift(v, o), std::invalid_argument);
 }
 
+// The share of 30-value series in 5% multiplicative noise, rising `slopePerRun` (relative) a run,
+// in which a drift is found.
+double driftFound(double slopePerRun, int trials, uint64_t seed, const DriftOptions& o = {}) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  int found = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> v;
+    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + slopePerRun * i) * (1.0 + 0.05 * n(rng)));
+    found += findDrift(v, o).has_value();
+  }
+  return found / double(trials);
+}
+
 // Criterion: flat 30-value series in 5% noise, any drift in at most 1% of trials.
 TEST(DriftPower, FlatSeriesFalseAlarms) {
-  constexpr int kTrials = 10000;
-  std::mt19937_64 rng(77);
-  std::normal_distribution<double> n(0.0, 1.0);
-  int alarms = 0;
-  for (int t = 0; t < kTrials; ++t) {
-    std::vector<double> v;
-    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.05 * n(rng)));
-    alarms += findDrift(v).has_value();
-  }
-  report("flat30_false_drift", alarms / double(kTrials));
-  EXPECT_LE(alarms / double(kTrials), 0.01);
+  const double rate = driftFound(0.0, 10000, 77);
+  report("flat30_false_drift", rate);
+  EXPECT_LE(rate, 0.01);
 }
 
 TEST(DriftPower, HalfAPercentPerRun) {
-  constexpr int kTrials = 2000;
-  std::mt19937_64 rng(78);
-  std::normal_distribution<double> n(0.0, 1.0);
-  int found = 0;
-  for (int t = 0; t < kTrials; ++t) {
-    std::vector<double> v;
-    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.005 * i) * (1.0 + 0.05 * n(rng)));
-    found += findDrift(v).has_value();
-  }
-  report("drift0.5pct_found", found / double(kTrials));
-  EXPECT_GE(found / double(kTrials), 0.60);
+  const double rate = driftFound(0.005, 2000, 78);
+  report("drift0.5pct_found", rate);
+  EXPECT_GE(rate, 0.60);
 }
 
 // The store's stricter drift level (store.h): over ~200 series a run, false drifts must stay rare,
 // and a drift of 1% a run over 30 runs must still be found.
-TEST(StoreDrift, FlatSeriesAtTheStoresLevel) {
-  constexpr int kTrials = 20000;
-  std::mt19937_64 rng(79);
-  std::normal_distribution<double> n(0.0, 1.0);
+DriftOptions storeDrift() {
   DriftOptions o;
   o.alpha = kStoreDriftAlpha;
-  int alarms = 0;
-  for (int t = 0; t < kTrials; ++t) {
-    std::vector<double> v;
-    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.05 * n(rng)));
-    alarms += findDrift(v, o).has_value();
-  }
-  report("store_flat30_false_drift", alarms / double(kTrials));
-  EXPECT_LE(alarms / double(kTrials), 0.0002) << "at most 0.02% of windows: 0.04 false drifts a run over 200 series";
+  return o;
+}
+
+TEST(StoreDrift, FlatSeriesAtTheStoresLevel) {
+  const double rate = driftFound(0.0, 20000, 79, storeDrift());
+  report("store_flat30_false_drift", rate);
+  EXPECT_LE(rate, 0.0002) << "at most 0.02% of windows: 0.04 false drifts a run over 200 series";
 }
 
 TEST(StoreDrift, OnePercentPerRunAtTheStoresLevel) {
-  constexpr int kTrials = 4000;
-  std::mt19937_64 rng(80);
-  std::normal_distribution<double> n(0.0, 1.0);
-  DriftOptions o;
-  o.alpha = kStoreDriftAlpha;
-  int found = 0;
-  for (int t = 0; t < kTrials; ++t) {
-    std::vector<double> v;
-    for (int i = 0; i < 30; ++i) v.push_back(100.0 * (1.0 + 0.01 * i) * (1.0 + 0.05 * n(rng)));
-    found += findDrift(v, o).has_value();
-  }
-  report("store_drift1pct_found", found / double(kTrials));
-  EXPECT_GE(found / double(kTrials), 0.95);
+  const double rate = driftFound(0.01, 4000, 80, storeDrift());
+  report("store_drift1pct_found", rate);
+  EXPECT_GE(rate, 0.95);
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ struct RunInfo {
   std::map<std::string, double> workloadMs;
   int exitCode = -1;            // -1 while the run goes on
   double reportSeconds = 0.0;   // spent writing the report files so far (all writes before this one)
+
+  // The group a run belongs to: its own id when none was given (a lone run is its own group).
+  const std::string& groupOrId() const { return group.empty() ? id : group; }
 };
 
 std::string utcNow();              // ISO 8601 with seconds, e.g. 2026-12-13T16:55:14Z

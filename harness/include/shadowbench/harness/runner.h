@@ -57,7 +57,7 @@ class SinkList : public ResultSink {
 };
 
 // Where baselines come from; returns nothing for a scenario without one.
-using BaselineLookup = std::function<std::optional<BaselineScenario>(const std::string& suite, const std::string& scenario)>;
+using BaselineLookup = std::function<std::optional<BaselineScenario>(const Suite& suite, const Scenario& scenario)>;
 
 struct RunSummary {
   std::vector<ScenarioResult> results;

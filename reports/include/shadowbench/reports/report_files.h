@@ -19,6 +19,8 @@ class ReportFilesSink : public ResultSink {
   // Records the end and exit code and writes every file once more.
   void runFinish(const RunInfo& run) override;
   const std::vector<ScenarioResult>& results() const { return mResults; }
+  // A finished run's results all at once (`merge`): every file written once, not after each scenario.
+  void writeFinished(const RunInfo& run, std::vector<ScenarioResult> results);
 
  private:
   void write();
