@@ -21,6 +21,7 @@ add_library(shadowbench_harness
 )
 add_library(shadowbench::harness ALIAS shadowbench_harness)
 target_include_directories(shadowbench_harness PUBLIC include)
-target_link_libraries(shadowbench_harness PUBLIC shadowbench::scene shadowbench::image)
+target_link_libraries(shadowbench_harness PUBLIC shadowbench::scene shadowbench::image PRIVATE TBB::tbb)
 
 add_subdirectory(tests)
+add_subdirectory(bench)

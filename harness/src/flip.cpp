@@ -10,6 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 namespace sb {
 
 namespace {
@@ -19,14 +23,22 @@ void checkImage(const RgbImage& image, const char* which) {
     throw std::invalid_argument(std::string("FLIP: the ") + which + " image's buffer does not match its dimensions");
 }
 
+// Pixels on every core: each pixel's value is computed alone, so the map is the same on any thread.
+template <class F>
+void forEachPixel(size_t n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) f(i);
+  });
+}
+
 // sRGB in -> linear RGB, clamped to [0, 1] as the reference clamps its LDR input -> XYZ -> YCxCz.
 std::vector<glm::vec3> toYcxcz(const RgbImage& image) {
   std::vector<glm::vec3> out(image.pixelCount());
-  for (size_t i = 0; i < out.size(); ++i) {
+  forEachPixel(out.size(), [&](size_t i) {
     glm::vec3 encoded(image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]);
     glm::vec3 linear = glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
     out[i] = flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
-  }
+  });
   return out;
 }
 
@@ -62,24 +74,26 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   const flip::FeatureFilters features = flip::featureFilters(ppd);
   if (reference.pixelCount() == 0) return {};
 
-  const std::vector<glm::vec3> refYcxcz = toYcxcz(reference), testYcxcz = toYcxcz(test);
+  std::vector<glm::vec3> refYcxcz, testYcxcz;
+  tbb::parallel_invoke([&] { refYcxcz = toYcxcz(reference); }, [&] { testYcxcz = toYcxcz(test); });
 
-  // Colour pipeline.
-  const std::vector<glm::vec3> refFiltered = flip::filterYcxcz(refYcxcz, w, h, spatial);
-  const std::vector<glm::vec3> testFiltered = flip::filterYcxcz(testYcxcz, w, h, spatial);
+  // The colour pipeline (filtered colours) and the feature pipeline (on the unfiltered luminance),
+  // each for both images: four independent computations, run side by side.
+  std::vector<glm::vec3> refFiltered, testFiltered;
+  flip::FeatureMaps refFeatures, testFeatures;
+  tbb::parallel_invoke([&] { refFiltered = flip::filterYcxcz(refYcxcz, w, h, spatial); },
+                       [&] { testFiltered = flip::filterYcxcz(testYcxcz, w, h, spatial); },
+                       [&] { refFeatures = flip::detectFeatures(luminance(refYcxcz), w, h, features); },
+                       [&] { testFeatures = flip::detectFeatures(luminance(testYcxcz), w, h, features); });
   const float cmax = flip::maxColorError();
 
-  // Feature pipeline, on the unfiltered luminance.
-  const flip::FeatureMaps refFeatures = flip::detectFeatures(luminance(refYcxcz), w, h, features);
-  const flip::FeatureMaps testFeatures = flip::detectFeatures(luminance(testYcxcz), w, h, features);
-
   std::vector<float> error(reference.pixelCount());
-  for (size_t i = 0; i < error.size(); ++i) {
+  forEachPixel(error.size(), [&](size_t i) {
     const float color = flip::colorError(refFiltered[i], testFiltered[i], cmax);
     const float feature = flip::featureDifference(refFeatures.edge[i], testFeatures.edge[i], refFeatures.point[i],
                                                   testFeatures.point[i]);
     error[i] = flip::combine(color, feature);
-  }
+  });
   return error;
 }
 

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace sb::flip {
 
 namespace {
@@ -30,26 +33,33 @@ float csfTerm(float x2, float a, float b) { return a * std::sqrt(kPi / b) * std:
 // a sqrt(pi / b) exp(-pi^2 (x^2 + y^2) / b), so a sum of two Gaussians separates into two passes.
 float csfRootTerm(float x2, float a, float b) { return std::sqrt(a * std::sqrt(kPi / b)) * std::exp(-kPiSquare * x2 / b); }
 
+// Rows a task takes: enough work per task that scheduling costs little at 320x180.
+constexpr int kRowsPerTask = 16;
+
 // out(x, y) = sum over k in [-r, r] of kernel[k + r] * in(clamp(x + k), y), k ascending.
 void convolveRows(const std::vector<float>& in, std::vector<float>& out, uint32_t w, uint32_t h,
                   const std::vector<float>& kernel) {
   const int r = static_cast<int>(kernel.size() / 2);
   const int width = static_cast<int>(w);
-  std::vector<float> padded(static_cast<size_t>(width + 2 * r));
   out.resize(in.size());
-  for (uint32_t y = 0; y < h; ++y) {
-    const float* row = in.data() + static_cast<size_t>(y) * w;
-    for (int i = 0; i < width + 2 * r; ++i) padded[static_cast<size_t>(i)] = row[std::clamp(i - r, 0, width - 1)];
-    // Tap-major so the inner loop runs along the row (vectorises); each pixel still sums its taps in
-    // ascending order from 0, as the reference does.
-    float* dst = out.data() + static_cast<size_t>(y) * w;
-    std::fill(dst, dst + w, 0.0f);
-    for (size_t j = 0; j < kernel.size(); ++j) {
-      const float k = kernel[j];
-      const float* src = padded.data() + j;
-      for (uint32_t x = 0; x < w; ++x) dst[x] += k * src[x];
+  // Rows on every core: a pixel's sum is the same sequence of operations on any thread, so the map
+  // stays bit-identical.
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, h, kRowsPerTask), [&](const tbb::blocked_range<uint32_t>& rows) {
+    std::vector<float> padded(static_cast<size_t>(width + 2 * r));
+    for (uint32_t y = rows.begin(); y < rows.end(); ++y) {
+      const float* row = in.data() + static_cast<size_t>(y) * w;
+      for (int i = 0; i < width + 2 * r; ++i) padded[static_cast<size_t>(i)] = row[std::clamp(i - r, 0, width - 1)];
+      // Tap-major so the inner loop runs along the row (vectorises); each pixel still sums its taps in
+      // ascending order from 0, as the reference does.
+      float* dst = out.data() + static_cast<size_t>(y) * w;
+      std::fill(dst, dst + w, 0.0f);
+      for (size_t j = 0; j < kernel.size(); ++j) {
+        const float k = kernel[j];
+        const float* src = padded.data() + j;
+        for (uint32_t x = 0; x < w; ++x) dst[x] += k * src[x];
+      }
     }
-  }
+  });
 }
 
 // out(x, y) = sum over k in [-r, r] of kernel[k + r] * in(x, clamp(y + k)), k ascending.
@@ -58,15 +68,17 @@ void convolveColumns(const std::vector<float>& in, std::vector<float>& out, uint
   const int r = static_cast<int>(kernel.size() / 2);
   const int height = static_cast<int>(h);
   out.assign(in.size(), 0.0f);
-  for (int y = 0; y < height; ++y) {
-    float* dst = out.data() + static_cast<size_t>(y) * w;
-    for (size_t j = 0; j < kernel.size(); ++j) {
-      const int yy = std::clamp(y + static_cast<int>(j) - r, 0, height - 1);
-      const float* src = in.data() + static_cast<size_t>(yy) * w;
-      const float k = kernel[j];
-      for (uint32_t x = 0; x < w; ++x) dst[x] += k * src[x];
+  tbb::parallel_for(tbb::blocked_range<int>(0, height, kRowsPerTask), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      float* dst = out.data() + static_cast<size_t>(y) * w;
+      for (size_t j = 0; j < kernel.size(); ++j) {
+        const int yy = std::clamp(y + static_cast<int>(j) - r, 0, height - 1);
+        const float* src = in.data() + static_cast<size_t>(yy) * w;
+        const float k = kernel[j];
+        for (uint32_t x = 0; x < w; ++x) dst[x] += k * src[x];
+      }
     }
-  }
+  });
 }
 
 std::vector<float> separable(const std::vector<float>& in, uint32_t w, uint32_t h, const std::vector<float>& alongX,
