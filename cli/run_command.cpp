@@ -166,11 +166,7 @@ int runRun(const RunCommandOptions& o) {
     std::optional<StoredBaseline> b = folderBaseline(o.baseline, suite, scenario);
     if (!b) return std::nullopt;
     BaselineScenario with = std::move(b->data);
-    with.by = b->blessed.by;
-    with.why = b->blessed.why;
-    with.commit = b->blessed.commit;
-    with.at = b->blessed.at;
-    with.runId = b->blessed.runId;
+    with.source = b->blessed;
     return with;
   };
   RunSummary summary;

@@ -152,7 +152,8 @@ std::vector<std::string> baselineMetricKeys(const Scenario& s) {
 std::optional<BaselineValues> baselineValues(const std::vector<GateSpec>& gates, const std::optional<BaselineScenario>& baseline) {
   if (!baseline || (baseline->fromHistory && baseline->historyRuns == 0)) return std::nullopt;
   const BaselineScenario& b = *baseline;
-  BaselineValues v{{}, {}, b.by, b.why, b.commit, b.at, b.runId, b.fromHistory, b.historyRuns};
+  const BlessInfo& s = b.source;
+  BaselineValues v{{}, {}, s.by, s.why, s.commit, s.at, s.runId, b.fromHistory, b.historyRuns};
   for (const GateSpec& g : gates)
     if (auto it = b.metrics.find(g.metric); it != b.metrics.end()) v.metrics[g.metric] = it->second;
   if (b.fromHistory) {

@@ -60,7 +60,7 @@ TEST(BaselineValues, AReportShowsTheHistoryItsGatesComparedWith) {
   h.metrics[g.metric] = MetricValue::of(0.02);
   h.metrics["flip_mean/visibility/all/light0"] = MetricValue::of(0.1);
   h.passHistoryMs["shadows"] = {2.0, 5.0, 3.0, 4.0, 1.0};
-  h.runId = "newest";
+  h.source.runId = "newest";
   std::optional<BaselineValues> v = baselineValues({g}, h);
   ASSERT_TRUE(v);
   EXPECT_TRUE(v->fromHistory);
@@ -73,7 +73,7 @@ TEST(BaselineValues, AReportShowsTheHistoryItsGatesComparedWith) {
   EXPECT_FALSE(baselineValues({g}, h)) << "an empty history is no baseline";
   BaselineScenario blessed;
   blessed.passes["shadows"].medianMs = 7.0;
-  blessed.by = "ci-bot";
+  blessed.source.by = "ci-bot";
   v = baselineValues({g}, blessed);
   ASSERT_TRUE(v);
   EXPECT_FALSE(v->fromHistory);

@@ -76,6 +76,23 @@ Json scenarioJson(const ScenarioResult& r) {
   return j;
 }
 
+Json runIdentityJson(const RunInfo& run) {
+  auto orNull = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
+  return Json{{"id", run.id},
+              {"group", run.groupOrId()},
+              {"suites", run.suites},
+              {"suite_hash", run.suiteHash},
+              {"start", run.start},
+              {"end", orNull(run.end)},
+              {"commit", orNull(run.commit)},
+              {"branch", orNull(run.branch)},
+              {"host", run.host},
+              {"cpu_model", run.cpuModel},
+              {"shard", run.shard},
+              {"device", {{"name", run.device.name}, {"driver", run.device.driver}, {"driver_version", run.device.driverVersion},
+                          {"mesa_version", run.device.mesaVersion}}}};
+}
+
 Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) {
   Json summary{{"pass", 0}, {"fail", 0}, {"inconclusive", 0}, {"error", 0}};
   Json scenarios = Json::array();
@@ -83,28 +100,14 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
     summary[toString(r.status)] = summary[toString(r.status)].get<int>() + 1;
     scenarios.push_back(scenarioJson(r));
   }
-  Json device{{"name", run.device.name}, {"driver", run.device.driver}, {"driver_version", run.device.driverVersion},
-              {"mesa_version", run.device.mesaVersion}};
   // The harness's own time split over the run: each scenario's render, reference, metrics and io,
   // and the time spent writing these files.
   std::map<std::string, double> seconds{{"reports", run.reportSeconds}};
   for (const ScenarioResult& r : results)
     for (const auto& [part, s] : r.harnessSeconds) seconds[part] += s;
-  auto orNull = [](const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); };
-  Json runJ{{"id", run.id},
-            {"group", run.groupOrId()},
-            {"suites", run.suites},
-            {"suite_hash", run.suiteHash},
-            {"start", run.start},
-            {"end", orNull(run.end)},
-            {"commit", orNull(run.commit)},
-            {"branch", orNull(run.branch)},
-            {"host", run.host},
-            {"cpu_model", run.cpuModel},
-            {"shard", run.shard},
-            {"device", device},
-            {"machine_workload_ms", run.workloadMs},
-            {"harness_seconds", seconds}};
+  Json runJ = runIdentityJson(run);
+  runJ["machine_workload_ms"] = run.workloadMs;
+  runJ["harness_seconds"] = seconds;
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
               {"exit_code", exitCodeFor(results)}};
 }

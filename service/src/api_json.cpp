@@ -1,11 +1,12 @@
 #include "shadowbench/service/api_json.h"
 
+#include "shadowbench/reports/report_json.h"
+
 namespace sb::service {
 
 namespace {
 
 Json orNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
-Json orNull(const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); }
 
 Json keyJson(const store::SeriesKey& k) {
   return {{"suite", k.suite},           {"scenario", k.scenario},        {"branch", k.branch}, {"device", k.device},
@@ -15,23 +16,11 @@ Json keyJson(const store::SeriesKey& k) {
 }  // namespace
 
 Json runJson(const store::StoredRun& r) {
-  const RunInfo& i = r.info;
-  return {{"id", i.id},
-          {"group", i.group},
-          {"complete", r.complete},
-          {"suites", i.suites},
-          {"suite_hash", i.suiteHash},
-          {"start", i.start},
-          {"end", orNull(i.end)},
-          {"commit", orNull(i.commit)},
-          {"branch", orNull(i.branch)},
-          {"host", i.host},
-          {"cpu_model", i.cpuModel},
-          {"shard", i.shard},
-          {"device", {{"name", i.device.name}, {"driver", i.device.driver}, {"driver_version", i.device.driverVersion},
-                      {"mesa_version", i.device.mesaVersion}}},
-          {"exit_code", r.complete ? Json(i.exitCode) : Json(nullptr)},
-          {"scenarios", r.scenarios}};
+  Json j = runIdentityJson(r.info);
+  j["complete"] = r.complete;
+  j["exit_code"] = r.complete ? Json(r.info.exitCode) : Json(nullptr);
+  j["scenarios"] = r.scenarios;
+  return j;
 }
 
 Json findingJson(const store::Finding& f) {

@@ -25,9 +25,9 @@ BaselineScenario baselineFromHistory(const std::vector<HistoryEntry>& history, c
   }
   if (!history.empty()) {
     const HistoryEntry& newest = history.back();
-    b.commit = newest.commit;
-    b.at = newest.start;
-    b.runId = newest.runId;
+    b.source.commit = newest.commit;
+    b.source.at = newest.start;
+    b.source.runId = newest.runId;
   }
   return b;
 }

@@ -15,15 +15,6 @@ namespace sb {
 
 constexpr int kBaselineSchemaVersion = 1;
 
-struct BlessInfo {
-  std::string by;
-  std::string why;
-  std::string commit;
-  std::string at;     // ISO 8601, UTC
-  std::string runId;
-  bool operator==(const BlessInfo&) const = default;
-};
-
 struct StoredBaseline {
   BaselineScenario data;
   BlessInfo blessed;

@@ -10,6 +10,17 @@
 
 namespace sb {
 
+// Who made a baseline and why: a blessing, or for a baseline from the store the newest run of its
+// history (then only commit, at and runId).
+struct BlessInfo {
+  std::string by;
+  std::string why;
+  std::string commit;
+  std::string at;     // ISO 8601, UTC
+  std::string runId;
+  bool operator==(const BlessInfo&) const = default;
+};
+
 struct BaselineScenario {
   MetricMap metrics;
   std::map<std::string, PassStats> passes;
@@ -23,8 +34,7 @@ struct BaselineScenario {
   size_t historyRuns = 0;
   std::map<std::string, std::vector<double>> passHistoryMs;
   HistoryOptions history;  // alpha already divided among the suite's cost gates
-  // Where it came from, for the reports: who blessed it, or the newest run of its history.
-  std::string by, why, commit, at, runId;
+  BlessInfo source;  // for the reports
 };
 
 // What the reports show beside the run's values: the baseline's value of each metric the gates read

@@ -17,6 +17,9 @@ namespace sb {
 constexpr int kReportSchemaVersion = 1;
 
 nlohmann::ordered_json scenarioJson(const ScenarioResult& r);
+// The run's identity as report.json's `run` holds it (id, group, suites, commit, host, device, ...):
+// also the service's run objects (docs/api.yaml), which add what the store knows of the run.
+nlohmann::ordered_json runIdentityJson(const RunInfo& run);
 nlohmann::ordered_json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results);
 
 }  // namespace sb
