@@ -1,12 +1,16 @@
 // shadowbench: the command line over the scene model, renderers, harness and reports.
 #include "commands.h"
 
+#include "shadowbench/reference/reference.h"
+
 #include <iostream>
 #include <vector>
 
 int main(int argc, char** argv) {
   CLI::App app{"shadowbench: a test harness for real-time ray-traced shadows"};
-  app.set_version_flag("--version", std::string("shadowbench ") + SHADOWBENCH_VERSION);
+  // The reference's code hash says which reference cache entries this build can use (reference.h).
+  app.set_version_flag("--version", std::string("shadowbench ") + SHADOWBENCH_VERSION + "\nreference code " +
+                                        std::string(sb::reference::referenceCodeHash()));
   app.require_subcommand(1);
   std::vector<sb::cli::Command> commands;
   commands.push_back(sb::cli::addValidateCommand(app));

@@ -13,6 +13,36 @@ set(SB_REFERENCE_SOURCES
   src/reference_cache.cpp
   src/occlusion_bench.cpp
 )
+
+# The code the reference's output depends on, hashed at build time into every cache key
+# (cmake/code_hash.cmake): its own sources and build options, the scene it loads, the sampling it shares
+# with the renderer, the EXR writing and the vocabulary under all of them. Tests, benchmarks and
+# READMEs change no output and are left out; so are the renderer's sources, which the reference never
+# runs.
+file(GLOB_RECURSE SB_REFERENCE_CODE CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/reference/src/* ${PROJECT_SOURCE_DIR}/reference/include/*
+  ${PROJECT_SOURCE_DIR}/scene/src/* ${PROJECT_SOURCE_DIR}/scene/include/*
+  ${PROJECT_SOURCE_DIR}/shaders/shared/*
+  ${PROJECT_SOURCE_DIR}/image/src/* ${PROJECT_SOURCE_DIR}/image/include/*
+  ${PROJECT_SOURCE_DIR}/vocabulary/src/* ${PROJECT_SOURCE_DIR}/vocabulary/include/*)
+list(APPEND SB_REFERENCE_CODE
+  ${PROJECT_SOURCE_DIR}/CMakeLists.txt ${PROJECT_SOURCE_DIR}/reference/CMakeLists.txt
+  ${PROJECT_SOURCE_DIR}/scene/CMakeLists.txt ${PROJECT_SOURCE_DIR}/image/CMakeLists.txt
+  ${PROJECT_SOURCE_DIR}/vocabulary/CMakeLists.txt)
+# The list goes through a file: a ;-list on a command line would be split into arguments.
+set(SB_REFERENCE_CODE_LIST ${CMAKE_CURRENT_BINARY_DIR}/reference_code_files.txt)
+list(JOIN SB_REFERENCE_CODE "\n" SB_REFERENCE_CODE_TEXT)
+file(CONFIGURE OUTPUT ${SB_REFERENCE_CODE_LIST} CONTENT "${SB_REFERENCE_CODE_TEXT}\n" @ONLY)
+set(SB_REFERENCE_CODE_ARGS -DROOT=${PROJECT_SOURCE_DIR} -DLIST=${SB_REFERENCE_CODE_LIST} -DEMBREE=${embree_VERSION}
+    "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+set(SB_REFERENCE_CODE_ARGS "${SB_REFERENCE_CODE_ARGS}" PARENT_SCOPE)  # for tests/'s check that it is current
+set(SB_REFERENCE_CODE_CPP ${CMAKE_CURRENT_BINARY_DIR}/reference_code_hash.cpp)
+add_custom_command(OUTPUT ${SB_REFERENCE_CODE_CPP}
+  COMMAND ${CMAKE_COMMAND} ${SB_REFERENCE_CODE_ARGS} -DOUT=${SB_REFERENCE_CODE_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/code_hash.cmake
+  DEPENDS ${SB_REFERENCE_CODE} ${SB_REFERENCE_CODE_LIST} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/code_hash.cmake
+  COMMENT "Hashing the reference's code for its cache key" VERBATIM)
+list(APPEND SB_REFERENCE_SOURCES ${SB_REFERENCE_CODE_CPP})
+
 add_library(shadowbench_reference ${SB_REFERENCE_SOURCES})
 add_library(shadowbench::reference ALIAS shadowbench_reference)
 target_include_directories(shadowbench_reference PUBLIC include PRIVATE src)

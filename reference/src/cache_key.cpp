@@ -1,5 +1,5 @@
 // The reference cache key: the result-changing parts of the scenario, the bytes of its assets, and
-// kReferenceVersion, hashed together; in matched mode also the frame, the renderer's normal offset and
+// the hash of the reference's code, hashed together; in matched mode also the frame, the renderer's normal offset and
 // the bytes of the G-buffer.
 #include "shadowbench/reference/reference_cache.h"
 
@@ -72,7 +72,7 @@ void addFile(nlohmann::ordered_json& assets, const fs::path& file) {
 std::string referenceKey(const Scenario& scenario) {
   const nlohmann::ordered_json all = toJson(scenario);
   nlohmann::ordered_json key;
-  key["reference_version"] = kReferenceVersion;
+  key["reference_code"] = std::string(referenceCodeHash());
   for (const char* field : {"resolution", "camera", "lights", "geometry", "reference"}) key[field] = all.at(field);
   nlohmann::ordered_json times = nlohmann::ordered_json::array();
   for (uint32_t k : referenceFrames(scenario)) times.push_back({k, scenario.timeOfFrame(k)});

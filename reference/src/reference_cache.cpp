@@ -137,7 +137,7 @@ CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const 
       record["max_std_error"] = max;
       records.push_back(record);
     }
-    const Json manifest{{"key", key}, {"scenario", scenarioName}, {"reference_version", kReferenceVersion},
+    const Json manifest{{"key", key}, {"scenario", scenarioName}, {"reference_code", referenceCodeHash()},
                         {"frames", records}};
     writeText(tmp / kManifest, manifest.dump(2));
     const fs::path dir = parent / key;

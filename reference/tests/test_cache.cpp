@@ -70,6 +70,15 @@ TEST_F(Cache, TheSameInputIsAHit) {
   EXPECT_EQ(entries, 1u);
 }
 
+// The code hash is in the key (so an edit to the reference's code misses) and in the manifest (so an
+// entry says which code made it).
+TEST_F(Cache, EntriesRecordTheCodeThatMadeThem) {
+  const CacheEntry entry = cache().get(scenario());
+  const auto manifest = nlohmann::json::parse(readFileBytes(entry.frames[0].exr.parent_path() / "manifest.json"));
+  EXPECT_EQ(manifest.at("reference_code"), std::string(referenceCodeHash()));
+  EXPECT_EQ(referenceCodeHash().size(), 32u);
+}
+
 TEST_F(Cache, AnyChangedInputIsAMiss) {
   const Scenario base = scenario();
   const std::string key = referenceKey(base);

@@ -30,13 +30,16 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sb::reference {
 
-// Bump whenever a change alters any reference output: it is part of every cache key.
-// 4: hitT is shared::kNoBlocker (1e30) where no blocker was found, as in the renderer (was -1).
-inline constexpr uint32_t kReferenceVersion = 4;
+// A hash, taken at build time, of the code the reference's output depends on (reference/, scene/,
+// shaders/shared/, image/, vocabulary/, their build files), the Embree version and the compiler
+// (reference/cmake/code_hash.cmake). It is part of every cache key, so no edit to that code can be
+// answered from references the old code made, and nobody has to remember to bump a version.
+std::string_view referenceCodeHash();
 
 inline constexpr float kNoBlocker = shared::kNoBlocker;
 

@@ -1,8 +1,9 @@
 #pragma once
 // Rendered references kept on disk by content: the key hashes everything that changes the result
 // (the scenario's resolution, camera, lights, geometry with its parameters, reference settings and
-// frame times; the bytes of every asset file the scene reads; kReferenceVersion; in matched mode the
-// frame, the renderer's normal offset and the bytes of the renderer's G-buffer, one entry per frame). An entry is a folder
+// frame times; the bytes of every asset file the scene reads; the hash of the reference's code,
+// referenceCodeHash; in matched mode the frame, the renderer's normal offset and the bytes of the
+// renderer's G-buffer, one entry per frame). An entry is a folder
 // named by the key holding each frame's EXR and PNG and a manifest with every file's size and
 // content hash. An entry that does not match its manifest (truncated, corrupted, missing files) is
 // removed and rendered again, never used. Entries are written to a temporary folder and renamed into
