@@ -32,6 +32,7 @@ struct RunCommandOptions {
   std::string baseline;  // empty: baselines/ beside each suite
   std::string store;  // empty: SHADOWBENCH_STORE, else no store
   bool baselineFromStore = false;
+  bool gatesOnly = false;
   size_t baselineRuns = kDefaultBaselineRuns;
   std::optional<size_t> analysisWindow;  // the store's history analysis (docs/history.md)
   std::optional<double> analysisAlpha;
@@ -123,6 +124,12 @@ int runRun(const RunCommandOptions& o) {
               << ": the history analysis runs in a store: give --store URI or set SHADOWBENCH_STORE\n";
     return kExitBadInput;
   }
+  if (o.gatesOnly && !storeUri(o.store).empty()) {
+    std::cerr << "error: --gates-only: a run without its controls and seed spread is not kept in a store: leave out "
+              << (o.store.empty() ? "SHADOWBENCH_STORE" : "--store") << "\n";
+    return kExitBadInput;
+  }
+  ro.gatesOnly = o.gatesOnly;
   if (o.baselineFromStore && storeUri(o.store).empty()) {
     std::cerr << "error: --baseline-from-store: no store: give --store URI or set SHADOWBENCH_STORE\n";
     return kExitBadInput;
@@ -193,6 +200,8 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--store", o->store, "Results store: a SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE; none)");
   sub->add_flag("--baseline-from-store", o->baselineFromStore,
                 "Gates compare with the last runs of the same suite, scenario, branch, device and CPU model in the store, not a baseline folder");
+  sub->add_flag("--gates-only", o->gatesOnly,
+                "Render only what the gates read: no known_bad controls, seed offsets or curves (mutation testing; not kept in a store)");
   sub->add_option("--baseline-runs", o->baselineRuns, "How many earlier runs --baseline-from-store reads (default 20)")->check(CLI::Range(1, 1000));
   sub->add_option("--analysis-window", o->analysisWindow, "With a store: runs each series' change points and drift are found over (default 60)")
       ->check(CLI::Range(2, 100000));

@@ -22,6 +22,8 @@ e2e(validate_good_and_bad_exits_2 2 "suites/smoke.json: ok" ${sb} validate suite
 e2e(usage_error_exits_2 2 "files is required" ${sb} validate)
 e2e(unknown_command_exits_2 2 "A subcommand is required" ${sb} frobnicate)
 e2e(version 0 "shadowbench [0-9]+\\.[0-9]+" ${sb} --version)
+e2e(run_gates_only_is_not_stored 2 "--gates-only: a run without its controls and seed spread is not kept in a store"
+    ${sb} run suites/smoke.json --gates-only --store ${CMAKE_CURRENT_BINARY_DIR}/gates-only.sqlite --out ${CMAKE_CURRENT_BINARY_DIR}/gates-only)
 add_test(NAME e2e.reference_code_hash_is_current
          COMMAND ${CMAKE_COMMAND} ${SB_REFERENCE_CODE_ARGS} -DBINARY=${sb} -DSCRIPT=${SHADOWBENCH_SOURCE_DIR}/reference/cmake/code_hash.cmake
                  -DTMP=${CMAKE_CURRENT_BINARY_DIR}/code_hash_check.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/check_code_hash.cmake)

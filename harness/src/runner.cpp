@@ -110,7 +110,7 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
   // Fixed seeds make plain reruns identical; runs over several seed offsets show each metric's
   // noise. The first offset's run is the one gated and reported.
   std::vector<MetricMap> perOffset;
-  for (size_t i = 1; i < s.seeds.offsets.size(); ++i) {
+  for (size_t i = 1; i < (o.gatesOnly ? 1 : s.seeds.offsets.size()); ++i) {
     Scenario shifted = s;
     shifted.seeds.base += s.seeds.offsets[i];
     shifted.seeds.offsets = {0};
@@ -139,6 +139,10 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
   }
   perOffset.insert(perOffset.begin(), r.metrics);
   r.metricSpread = spreadOver(perOffset);
+  if (o.gatesOnly) {
+    r.status = scenarioStatus(r.gates, {});
+    return;
+  }
   r.curves = measureCurves(first, scene, r.metrics, renderer, reference, o, deadline, r.harnessSeconds);
   BaselineScenario healthy;
   healthy.metrics = r.metrics;

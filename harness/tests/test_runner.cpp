@@ -130,6 +130,33 @@ TEST(Runner, SeedOffsetsGiveEachMetricItsSpread) {
   EXPECT_EQ(*sum.results[0].metrics.at("rmse/visibility/all/light0").value, 0.0);  // the first offset is the one reported
 }
 
+// Mutation testing asks only whether a gate fails: a gates-only run renders the first seed offset
+// once and nothing else, and its status is its gates'.
+TEST(Runner, GatesOnlyRendersWhatTheGatesReadAndNothingElse) {
+  auto make = [](const std::string& depthMode) {
+    return suite(std::string(R"({"name": "g", "description": "d", "seeds": {"offsets": [0, 1, 2]},
+      "renderer": {"depth_mode": ")") + depthMode + R"("},
+      "curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/visibility/all/light0"}],
+      "known_bad": [{"name": "jittered", "description": "origins jitter", "set": {"renderer": {"depth_mode": "jittered"}},
+                     "expect_fail": ["flicker"]}], )" + kFlickerGates + "}");
+  };
+  RunOptions o;
+  o.gatesOnly = true;
+  FakeRenderer r;
+  RunSummary sum = run({make("unjittered")}, r, o);
+  const ScenarioResult& res = sum.results[0];
+  EXPECT_EQ(res.status, Status::Pass) << res.error;
+  EXPECT_EQ(r.begins, 1);
+  EXPECT_TRUE(res.controls.empty());
+  EXPECT_TRUE(res.curves.empty());
+  EXPECT_EQ(res.gates.size(), 2u);
+  FakeRenderer broken;  // the scenario itself has the defect: its gates still fail it
+  EXPECT_EQ(run({make("jittered")}, broken, o).results[0].status, Status::Fail);
+  FakeRenderer full;
+  run({make("unjittered")}, full);
+  EXPECT_GT(full.begins, 3);  // without it: three offsets, the curve's points and the control
+}
+
 TEST(Runner, WritesPreviewsRelativeToTheRunFolder) {
   FakeRenderer r;
   Suite s = suite(std::string(R"({"name": "pictures", "description": "d", )") + kFlickerGates + "}");

@@ -23,6 +23,10 @@ struct RunOptions {
   uint32_t shardCount = 1;
   std::filesystem::path outDir;    // images go under outDir/<suite>/<scenario>/; empty: none
   uint32_t maxReruns = 1;          // an inconclusive scenario is rerun with twice the frames, this often
+  // Only what the gates read: no known_bad controls, no further seed offsets, no curves. For mutation
+  // testing (ci/mutants), where the question is only whether a gate fails; such a run cannot show
+  // that its gates have power, so it is never kept in a store.
+  bool gatesOnly = false;
   MeasureOptions measure;
   RunInfo run;  // handed to the sinks; the runner fills in its end and exit code
 };
