@@ -121,7 +121,10 @@ void runOne(const Suite& suite, const Scenario& s, RendererEngine& renderer, Ref
   first.seeds.base += s.seeds.offsets.front();
   uint32_t frames = s.frames;
   for (uint32_t attempt = 0;; ++attempt) {
-    Measurements m = renderScenario(first, scene, renderer, reference, {frames, true, timingOnlyFrames(first, frames)}, deadline, r.harnessSeconds);
+    // Cost samples beyond the timed frames are for cost gates: a gates-only run without a baseline has
+    // none that can decide, so it leaves them out.
+    const uint32_t timingOnly = o.gatesOnly && !baseline ? 0 : timingOnlyFrames(first, frames);
+    Measurements m = renderScenario(first, scene, renderer, reference, {frames, true, timingOnly}, deadline, r.harnessSeconds);
     auto t = Clock::now();
     r.metrics = measure(first, m, o.measure);
     r.passes = passStats(m);

@@ -23,7 +23,8 @@ struct RunOptions {
   uint32_t shardCount = 1;
   std::filesystem::path outDir;    // images go under outDir/<suite>/<scenario>/; empty: none
   uint32_t maxReruns = 1;          // an inconclusive scenario is rerun with twice the frames, this often
-  // Only what the gates read: no known_bad controls, no further seed offsets, no curves. For mutation
+  // Only what the gates read: no known_bad controls, no further seed offsets, no curves, and without a
+  // baseline no timing-only frames (no cost gate can decide without one). For mutation
   // testing (ci/mutants), where the question is only whether a gate fails; such a run cannot show
   // that its gates have power, so it is never kept in a store.
   bool gatesOnly = false;
