@@ -4,6 +4,7 @@ set_property(DIRECTORY PROPERTY LABELS reference)
 
 add_executable(reference_tests
   test_penumbra.cpp
+  test_culling_closed_forms.cpp
   test_layers_and_alpha.cpp
   test_determinism.cpp
   test_cache.cpp
@@ -18,8 +19,9 @@ gtest_discover_tests(reference_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60
 
 # The baseline clones alone (reference_baseline), checked here too, where the CPU would
 # otherwise pick the AVX2 ones: the sampler's bits, and the visibility pass against the closed forms,
-# the layers and the alpha test.
-add_executable(reference_baseline_tests test_packet_sampling.cpp test_penumbra.cpp test_layers_and_alpha.cpp)
+# where the light cannot reach (test_culling_closed_forms.cpp), the layers and the alpha test.
+add_executable(reference_baseline_tests test_packet_sampling.cpp test_penumbra.cpp test_culling_closed_forms.cpp
+  test_layers_and_alpha.cpp)
 target_include_directories(reference_baseline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(reference_baseline_tests PRIVATE reference_baseline GTest::gtest_main)
 gtest_discover_tests(reference_baseline_tests TEST_PREFIX baseline. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

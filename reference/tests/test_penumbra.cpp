@@ -28,16 +28,11 @@ Scenario penumbraScenario(uint32_t samples, uint32_t size = 64) {
                       topDownCamera(1.0f, 0.0f, 6.0f, 30.0f), size, size, samples);
 }
 
-// Signed angular margin of a cone against the edge plane: > 0 all visible, < 0 all hidden, in radians.
-struct Expected {
-  double v;
-  double margin;  // how far inside the fully lit or blocked case the point is; 0 in the penumbra
-};
+// The margin: how far inside the fully lit or blocked case the point is; 0 in the penumbra.
+using Expected = ConeCut;
 
 Expected coneExpected(glm::dvec3 p, glm::dvec3 axis, double alpha) {
-  const glm::dvec3 m = edgePlaneNormal(p, kEdgeX, kHeight);
-  const double beta = std::asin(glm::dot(axis, m));
-  return {coneFractionAbovePlane(axis, alpha, m), std::fabs(beta) > alpha ? std::fabs(beta) - alpha : 0.0};
+  return coneCut(axis, alpha, edgePlaneNormal(p, kEdgeX, kHeight));
 }
 
 Expected expectedAt(size_t light, glm::dvec3 p) {

@@ -31,6 +31,13 @@ inline CameraTrack topDownCamera(float x, float z, float height, float fovYDeg) 
   return track;
 }
 
+// A still camera at `eye` looking at `target`, world +y up.
+inline CameraTrack cameraAt(glm::vec3 eye, glm::vec3 target, float fovYDeg) {
+  CameraTrack track;
+  track.keys.push_back({0.0, CameraPose{eye, target, {0.0f, 1.0f, 0.0f}, fovYDeg}});
+  return track;
+}
+
 inline Scenario scenarioWith(std::vector<GeometrySpec> geometry, std::vector<Light> lights, CameraTrack camera,
                              uint32_t width, uint32_t height, uint32_t samples) {
   Scenario s;
@@ -62,6 +69,16 @@ inline Light sphere(glm::vec3 position, float radius) {
   return l;
 }
 
+// A spot light: a sphere of `radius` lighting the cone of half-angle outerConeDeg around `axis`.
+inline Light spot(glm::vec3 position, glm::vec3 axis, float outerConeDeg, float radius) {
+  Light l = sphere(position, radius);
+  l.type = LightType::Spot;
+  l.direction = glm::normalize(axis);
+  l.innerConeDeg = outerConeDeg / 2.0f;
+  l.outerConeDeg = outerConeDeg;
+  return l;
+}
+
 inline Light rect(glm::vec3 position, glm::vec3 direction, glm::vec3 up, glm::vec2 size) {
   Light l;
   l.type = LightType::Rect;
@@ -87,6 +104,18 @@ inline double coneFractionAbovePlane(glm::dvec3 a, double alpha, glm::dvec3 m) {
   const double segment = 2.0 * (std::acos(std::sin(b) / std::sin(alpha)) - std::cos(alpha) * std::acos(std::tan(b) / std::tan(alpha)));
   const double cap = 2.0 * M_PI * (1.0 - std::cos(alpha));
   return beta >= 0.0 ? 1.0 - segment / cap : segment / cap;
+}
+
+// What a plane through a cone's apex leaves of it: the share on its side dot(w, m) > 0, and the angle
+// (radians) by which the cone clears the plane, 0 where the plane cuts it (a penumbra).
+struct ConeCut {
+  double v;
+  double margin;
+};
+
+inline ConeCut coneCut(glm::dvec3 a, double alpha, glm::dvec3 m) {
+  const double beta = std::asin(std::clamp(glm::dot(a, m), -1.0, 1.0));
+  return {coneFractionAbovePlane(a, alpha, m), std::fabs(beta) > alpha ? std::fabs(beta) - alpha : 0.0};
 }
 
 // straight_edge_blocker: the half-plane y = h, x <= e seen from a ground point p (y = 0) hides the
