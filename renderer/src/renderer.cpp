@@ -173,6 +173,10 @@ std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint3
     l.angularDiameterDeg *= scale;
     l.radius *= scale;
     l.size *= scale;
+    // debug.coneScale: the renderer's cone, as a cone test comparing against the wrong angle makes it.
+    l.outerConeDeg *= s.renderer.debug.coneScale;
+    l.coneDeg *= s.renderer.debug.coneScale;
+    l.range *= s.renderer.debug.rangeScale;  // and debug.rangeScale its range, as a range test against the wrong distance
     lightTypes.push_back(lightTypeCode(l.type));
     shadowLights.push_back(toShadowLight(l));
   }

@@ -163,6 +163,47 @@ TEST(Settings, LightSizeScaleWidensThePenumbraTheRendererSees) {
   EXPECT_GT(doubled, normal + normal / 2) << normal << " partly lit pixels at the true size, " << doubled << " at twice it";
 }
 
+// A spot light straight down over the ground: debug.cone_scale moves the edge of what the renderer
+// lights, as a cone test against the wrong angle would, both ways.
+TEST(Settings, ConeScaleWidensOrNarrowsTheConeTheRendererSees) {
+  auto spot = [](double coneScale) {
+    Json light = Json::array({Json{{"type", "spot"}, {"position", {0, 4, 0}}, {"direction", {0, -1, 0}}, {"inner_cone_deg", 20},
+                                   {"outer_cone_deg", 25}, {"range", 50}}});
+    return test::scenario("ground_with_pillars", Json{{"pillars", 0}, {"ground_size", 20}}, light,
+                          Json{{"resolution", {64, 64}},
+                               {"camera", {{"eye", {0, 10, 0.01}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}}},
+                               {"renderer", {{"debug", {{"cone_scale", coneScale}}}}}});
+  };
+  const uint64_t normal = render(spot(1.0)).counters.lights.at(0).skippedOutsideCone;
+  const uint64_t wide = render(spot(1.5)).counters.lights.at(0).skippedOutsideCone;
+  const uint64_t narrow = render(spot(0.5)).counters.lights.at(0).skippedOutsideCone;
+  ASSERT_GT(normal, 1000u);
+  // Of 64 x 64 pixels over 11.5 m, the lit disc (radius 4 tan 25 deg = 1.87 m) covers about 340;
+  // 1.5 times the angle (2.99 m) about 870, half of it (0.89 m) about 80.
+  EXPECT_LT(wide + 300, normal) << normal << " pixels outside the true cone, " << wide << " outside the wide one";
+  EXPECT_GT(narrow, normal + 150) << normal << " pixels outside the true cone, " << narrow << " outside the narrow one";
+}
+
+// A point light 4 m over the ground with a range of 6 m: debug.range_scale moves the circle the
+// renderer lights (radius sqrt(6^2 - 4^2) = 4.5 m), as a range test against the wrong distance would.
+TEST(Settings, RangeScaleLengthensOrShortensTheRangeTheRendererSees) {
+  auto point = [](double rangeScale) {
+    Json light = Json::array({Json{{"type", "point"}, {"position", {0, 4, 0}}, {"range", 6}}});
+    return test::scenario("ground_with_pillars", Json{{"pillars", 0}, {"ground_size", 40}}, light,
+                          Json{{"resolution", {64, 64}},
+                               {"camera", {{"eye", {0, 12, 0.01}}, {"target", {0, 0, 0}}, {"fov_y_deg", 80}}},
+                               {"renderer", {{"debug", {{"range_scale", rangeScale}}}}}});
+  };
+  const uint64_t normal = render(point(1.0)).counters.lights.at(0).skippedOutOfRange;
+  const uint64_t longer = render(point(1.25)).counters.lights.at(0).skippedOutOfRange;
+  const uint64_t shorter = render(point(0.75)).counters.lights.at(0).skippedOutOfRange;
+  // 64 x 64 pixels over 20 m: the lit disc of radius 4.5 m covers about 650 of them, 6.4 m (range
+  // 7.5 m) about 1320, 2.2 m (range 4.5 m) about 160.
+  ASSERT_GT(normal, 2500u);
+  EXPECT_LT(longer + 300, normal) << normal << " pixels beyond the true range, " << longer << " beyond the longer one";
+  EXPECT_GT(shorter, normal + 250) << normal << " pixels beyond the true range, " << shorter << " beyond the shorter one";
+}
+
 // The cost-gate workload: each ray traced again retrace times on average, and nothing the frame
 // writes changes.
 TEST(Settings, RetraceTracesRaysAgainAndChangesNothing) {

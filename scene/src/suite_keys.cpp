@@ -34,7 +34,7 @@ const std::map<std::string_view, KeyList>& suiteKeys() {
       {"renderer.adaptive", {"enabled", "include_center", "visibility_threshold", "hit_t_threshold"}},
       {"renderer.denoiser", {"enabled", "radius", "edge_stopping", "depth_sigma", "normal_sigma"}},
       {"renderer.shadow_maps", {"cascades", "ray_traced_distance", "resolution"}},
-      {"renderer.debug", {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale", "history_weight",
+      {"renderer.debug", {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale", "cone_scale", "range_scale", "history_weight",
                           "retrace", "delay_ms"}},
       {"renderer.debug.delay_ms", passNames()},
       {"reference", {"samples_per_pixel", "mode", "frames", "hit_t_samples"}},

@@ -188,6 +188,8 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     rs.debug.translucentLayerWeight = static_cast<float>(r.number(d, "translucent_layer_weight", rs.debug.translucentLayerWeight, 0.0, 1.0));
     rs.debug.adaptivePhase2Never = r.boolean(d, "adaptive_phase2_never", rs.debug.adaptivePhase2Never);
     rs.debug.lightSizeScale = static_cast<float>(r.number(d, "light_size_scale", rs.debug.lightSizeScale, 0.0, 10.0));
+    rs.debug.coneScale = static_cast<float>(r.number(d, "cone_scale", rs.debug.coneScale, 0.0, 4.0));
+    rs.debug.rangeScale = static_cast<float>(r.number(d, "range_scale", rs.debug.rangeScale, 0.0, 4.0));
     rs.debug.historyWeight = static_cast<float>(r.number(d, "history_weight", rs.debug.historyWeight, 0.0, 0.99));
     rs.debug.retrace = static_cast<float>(r.number(d, "retrace", rs.debug.retrace, 0.0, 8.0));
     if (Node delay = d.child("delay_ms"); !delay.missing()) {
@@ -461,6 +463,14 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
   sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
+  if (sc.renderer.debug.coneScale != 1.0f &&
+      std::none_of(sc.lights.begin(), sc.lights.end(), [](const LightTrack& l) { return l.base.type == LightType::Spot || l.base.type == LightType::Rect; })) {
+    r.error(s.child("renderer").child("debug").child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
+  }
+  if (sc.renderer.debug.rangeScale != 1.0f &&
+      std::all_of(sc.lights.begin(), sc.lights.end(), [](const LightTrack& l) { return l.base.type == LightType::Directional; })) {
+    r.error(s.child("renderer").child("debug").child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
+  }
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
   sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);

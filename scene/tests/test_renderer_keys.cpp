@@ -40,6 +40,8 @@ const Shown kShown[] = {
     {"renderer.debug.translucent_layer_weight", "renderer/tests/test_settings.cpp", "Settings, TranslucentLayerWeightIsTheLightEachPaneTakes"},
     {"renderer.debug.adaptive_phase2_never", "renderer/tests/test_adaptive.cpp", "Adaptive, Phase2NeverGivesOneRayEverywhere"},
     {"renderer.debug.light_size_scale", "renderer/tests/test_settings.cpp", "Settings, LightSizeScaleWidensThePenumbraTheRendererSees"},
+    {"renderer.debug.cone_scale", "renderer/tests/test_settings.cpp", "Settings, ConeScaleWidensOrNarrowsTheConeTheRendererSees"},
+    {"renderer.debug.range_scale", "renderer/tests/test_settings.cpp", "Settings, RangeScaleLengthensOrShortensTheRangeTheRendererSees"},
     {"renderer.debug.retrace", "renderer/tests/test_settings.cpp", "Settings, RetraceTracesRaysAgainAndChangesNothing"},
     {"renderer.debug.history_weight", "renderer/tests/test_settings.cpp", "Settings, HistoryWeightBlendsThePreviousFrameIn"},
     {"renderer.debug.delay_ms", "renderer/tests/test_timing.cpp", "Timing, EveryPassIsTimedAndDelayIsAdded"},

@@ -102,6 +102,8 @@ struct DebugSettings {
   float translucentLayerWeight = 1.0f / 3.0f; // the talk's 1/3; anything else miscounts layers
   bool adaptivePhase2Never = false;           // phase 2 never casts its extra rays
   float lightSizeScale = 1.0f;                // the renderer samples lights this many times their size
+  float coneScale = 1.0f;                     // the renderer's spot and rect cones are this many times as wide
+  float rangeScale = 1.0f;                    // the renderer's light ranges are this many times as long
   float historyWeight = 0.0f;                 // share of the previous frame's visibility blended in
   // Extra traces of each phase-1 ray, on average (the result unchanged): floor(retrace) for every
   // pixel and one more for a share frac(retrace) of them. Real GPU work for cost gates to catch,
