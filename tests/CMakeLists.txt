@@ -24,6 +24,10 @@ e2e(unknown_command_exits_2 2 "A subcommand is required" ${sb} frobnicate)
 e2e(version 0 "shadowbench [0-9]+\\.[0-9]+" ${sb} --version)
 e2e(run_gates_only_is_not_stored 2 "--gates-only: a run without its controls and seed spread is not kept in a store"
     ${sb} run suites/smoke.json --gates-only --store ${CMAKE_CURRENT_BINARY_DIR}/gates-only.sqlite --out ${CMAKE_CURRENT_BINARY_DIR}/gates-only)
+add_test(NAME ci.mutation_operators COMMAND ${Python3_EXECUTABLE} ${SHADOWBENCH_SOURCE_DIR}/ci/mutation/test_operators.py)
+set_tests_properties(ci.mutation_operators PROPERTIES LABELS unit)
+e2e(mutants_list 0 "[0-9]+  mutants in [0-9]+ files" ${Python3_EXECUTABLE} ci/mutants --list)
+e2e(mutants_bad_suite 2 "--suite: suites/none.json: no such file" ${Python3_EXECUTABLE} ci/mutants --suite suites/none.json)
 add_test(NAME e2e.reference_code_hash_is_current
          COMMAND ${CMAKE_COMMAND} ${SB_REFERENCE_CODE_ARGS} -DBINARY=${sb} -DSCRIPT=${SHADOWBENCH_SOURCE_DIR}/reference/cmake/code_hash.cmake
                  -DTMP=${CMAKE_CURRENT_BINARY_DIR}/code_hash_check.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/check_code_hash.cmake)
