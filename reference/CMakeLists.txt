@@ -8,6 +8,7 @@ set(SB_REFERENCE_SOURCES
   src/packet_sampling.cpp
   src/reference_renderer.cpp
   src/frame_image.cpp
+  src/culling.cpp
   src/content_hash.cpp
   src/cache_key.cpp
   src/reference_cache.cpp

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <optional>
 
 namespace sb {
 
@@ -289,6 +291,45 @@ void referenceNoise(const Scenario& s, const Measurements& m, MetricMap& out) {
   }
 }
 
+// The shares of covered pixels each side gave no ray for each reason, per light: the renderer's from
+// its skip counters, the reference's from its own classification (its culled channel,
+// reference/src/culling.h). On frames with a reference; the shares are averaged over them and the
+// difference is the largest over lights, reasons and frames. Where both see the same positions
+// (matched mode) the two can differ only at pixels on a cone's or range's very edge.
+void cullingShares(const Scenario& s, const Measurements& m, MetricMap& out) {
+  static constexpr std::pair<const char*, float> kReasons[] = {
+      {"faces_away", 1.0f}, {"out_of_range", 2.0f}, {"outside_cone", 3.0f}};
+  auto covered = [](const ChannelImage& img) -> std::optional<double> {
+    const std::vector<float>* c = img.find(kCoverageChannel);
+    if (!c) return std::nullopt;
+    return static_cast<double>(std::count_if(c->begin(), c->end(), [](float v) { return v > 0.5f; }));
+  };
+  std::map<std::string, std::vector<double>> shares;
+  std::optional<double> largest;
+  for (const auto& [k, ref] : m.references) {
+    if (k >= m.frames.size()) continue;
+    const RenderedFrame& f = m.frames[k];
+    const std::optional<double> refCovered = covered(ref.buffers);
+    const double renderCovered = covered(f.buffers).value_or(refCovered.value_or(0.0));
+    if (!refCovered || *refCovered == 0.0 || renderCovered == 0.0) continue;
+    for (uint32_t light = 0; light < s.lights.size(); ++light) {
+      const std::vector<float>* culled = ref.buffers.find(channelName(LightChannel::Culled, light));
+      for (const auto& [reason, code] : kReasons) {
+        auto counter = f.counters.find(std::string("rays_skipped_") + reason + ".light" + std::to_string(light));
+        if (counter == f.counters.end() || !culled) continue;
+        const double rendered = counter->second / renderCovered;
+        const double reference = static_cast<double>(std::count(culled->begin(), culled->end(), code)) / *refCovered;
+        shares[std::string("culled_share_") + reason + lightSuffix(light)].push_back(rendered);
+        shares[std::string("reference_culled_share_") + reason + lightSuffix(light)].push_back(reference);
+        largest = std::max(largest.value_or(0.0), std::abs(rendered - reference));
+      }
+    }
+  }
+  for (const auto& [key, values] : shares)
+    out[key] = MetricValue::of(std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size()));
+  if (largest) out[costKey("culled_share_difference")] = MetricValue::of(*largest);
+}
+
 // Frame 0 against its second render: every channel the renderer wrote (visibility, hitT, rays,
 // depth, normals), since a difference anywhere means the same input gave a different output.
 void determinism(const Measurements& m, MetricMap& out) {
@@ -347,6 +388,7 @@ MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions
   reprojected(s, m, out);
   costs(s, m, out);
   referenceNoise(s, m, out);
+  cullingShares(s, m, out);
   determinism(m, out);
   return out;
 }

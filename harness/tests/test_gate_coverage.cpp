@@ -53,7 +53,8 @@ Measurements fakeRun(const Scenario& s) {
     f.buffers.add("motion.X", 0.0f);
     f.buffers.add("motion.Y", 0.0f);
     f.passMs["shadows"] = 1.0 + 0.1 * k;
-    f.counters = {{"rays_cast", static_cast<double>(n)}, {"as_build_ms", 1.0}, {"as_bytes", 1024.0}};
+    f.counters = {{"rays_cast", static_cast<double>(n)}, {"as_build_ms", 1.0}, {"as_bytes", 1024.0}, {"rays_skipped_faces_away.light0", 0.0},
+                  {"rays_skipped_out_of_range.light0", 0.0}, {"rays_skipped_outside_cone.light0", 0.0}};
     m.frames.push_back(f);
     const auto& listed = s.reference.frames;
     if (!listed.empty() && std::find(listed.begin(), listed.end(), k) == listed.end()) continue;
@@ -61,6 +62,7 @@ Measurements fakeRun(const Scenario& s) {
     r.buffers = ChannelImage(kSide, kSide);
     r.buffers.add("V.0") = edge(0.0f);
     r.buffers.add("V_stderr.0", 0.001f);
+    r.buffers.add("culled.0", 0.0f);
     r.buffers.add("coverage", 1.0f);
     std::vector<float>& depth = r.buffers.add("depth", 0.5f);
     for (size_t p = n / 2; p < n; ++p) depth[p] = 0.9f;  // a depth edge across the middle

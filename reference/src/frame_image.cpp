@@ -8,6 +8,7 @@ ChannelImage toChannelImage(const ReferenceFrame& frame) {
     image.add(channelName(LightChannel::Visibility, l)) = frame.lights[l].visibility;
     image.add(channelName(LightChannel::StdError, l)) = frame.lights[l].stdError;
     image.add(channelName(LightChannel::HitT, l)) = frame.lights[l].hitT;
+    if (!frame.lights[l].culled.empty()) image.add(channelName(LightChannel::Culled, l)) = frame.lights[l].culled;
   }
   image.add(std::string(kCoverageChannel)) = frame.coverage;
   image.add(std::string(kDepthChannel)) = frame.depth;

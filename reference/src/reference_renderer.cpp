@@ -3,6 +3,7 @@
 // and the hitT pass.
 #include "shadowbench/reference/reference.h"
 
+#include "culling.h"
 #include "embree_scene.h"
 #include "primary_rays.h"
 #include "shadow_pass.h"
@@ -115,6 +116,7 @@ ReferenceFrame ReferenceRenderer::Impl::render(uint32_t frame, const MatchedGBuf
       traceVisibility(scene, g, light, settings, progress, out.lights[l]);
       progress.setWeight(sc.reference.hitTSamples);
       traceHitT(scene, g, light, settings, progress, out.lights[l]);
+      out.lights[l].culled = cullChannel(sc.lights[l].at(out.time), g);
     }
     out.coverage = std::move(g.coverage);
     out.depth = std::move(g.depth);

@@ -11,6 +11,7 @@ add_executable(reference_tests
   test_matched.cpp
   test_packet_sampling.cpp
   test_primary_rays.cpp
+  test_culling_reasons.cpp
 )
 # The tests reach the private headers too.
 target_include_directories(reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)

@@ -99,8 +99,8 @@ TEST(Channels, TheExrHoldsEveryNamedChannel) {
   s.width = 8;
   s.height = 4;
   const ChannelImage image = toChannelImage(ReferenceRenderer(s).render(0));
-  EXPECT_EQ(image.names, (std::vector<std::string>{"V.0", "V_stderr.0", "hitT.0", "V.1", "V_stderr.1", "hitT.1", "coverage",
-                                                   "depth", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z"}));
+  EXPECT_EQ(image.names, (std::vector<std::string>{"V.0", "V_stderr.0", "hitT.0", "culled.0", "V.1", "V_stderr.1", "hitT.1", "culled.1",
+                                                   "coverage", "depth", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z"}));
   for (const auto& c : image.channels) EXPECT_EQ(c.size(), 32u);
 }
 

@@ -35,7 +35,7 @@ const std::vector<EnumName<Region>>& regionNames() {
 std::string_view toString(Region v) { return nameIn(regionNames(), v); }
 
 std::string channelName(LightChannel c, size_t light) {
-  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised"};
+  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised", "culled"};
   return std::string(kPrefix[static_cast<size_t>(c)]) + "." + std::to_string(light);
 }
 

@@ -39,6 +39,7 @@ TEST(Names, ChannelsKeepTheirSpelling) {
   EXPECT_EQ(channelName(LightChannel::HitT, 1), "hitT.1");
   EXPECT_EQ(channelName(LightChannel::Rays, 3), "rays.3");
   EXPECT_EQ(channelName(LightChannel::Denoised, 0), "denoised.0");
+  EXPECT_EQ(channelName(LightChannel::Culled, 1), "culled.1");
   EXPECT_EQ(channelName(VectorChannel::Normal, 0), "N.X");
   EXPECT_EQ(channelName(VectorChannel::Position, 2), "P.Z");
   EXPECT_EQ(channelName(VectorChannel::Motion, 1), "motion.Y");

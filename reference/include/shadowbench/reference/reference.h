@@ -47,6 +47,7 @@ struct LightBuffers {
   std::vector<float> visibility;  // V, per pixel
   std::vector<float> stdError;    // standard error of V
   std::vector<float> hitT;        // nearest blocker, or kNoBlocker
+  std::vector<float> culled;      // why the light casts no ray here: 0 it does, 1 faces away, 2 out of range, 3 outside the cone
   float meanStdError = 0.0f;      // over covered pixels where the light reaches
   float maxStdError = 0.0f;
 };

@@ -29,7 +29,8 @@ std::string_view toString(Region v);
 
 // ---- EXR channels of a frame. Per-light channels are "<prefix>.<light>", vector channels
 // "<prefix>.X|Y|Z".
-enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised };
+// Culled: the reference's reason a light casts no ray at a pixel (reference/src/culling.h).
+enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised, Culled };
 std::string channelName(LightChannel c, size_t light);
 enum class VectorChannel : uint8_t { Normal, Position, Motion };
 std::string channelName(VectorChannel c, int axis);  // axis 0..2 (motion has X and Y only)
