@@ -45,10 +45,9 @@ class VulkanEngine : public RendererEngine {
     for (const LightCounters& l : c.lights) retraced += l.raysRetraced;
     out.counters["rays_retraced"] = static_cast<double>(retraced);
     for (size_t i = 0; i < c.lights.size(); ++i) {
-      std::string l = ".light" + std::to_string(i);
-      out.counters["rays_skipped_faces_away" + l] = static_cast<double>(c.lights[i].skippedFacesAway);
-      out.counters["rays_skipped_out_of_range" + l] = static_cast<double>(c.lights[i].skippedOutOfRange);
-      out.counters["rays_skipped_outside_cone" + l] = static_cast<double>(c.lights[i].skippedOutsideCone);
+      const uint64_t skipped[] = {c.lights[i].skippedFacesAway, c.lights[i].skippedOutOfRange, c.lights[i].skippedOutsideCone};
+      for (size_t r = 0; r < std::size(kSkipReasons); ++r)
+        out.counters[skipCounterName(kSkipReasons[r].name, i)] = static_cast<double>(skipped[r]);
     }
     return out;
   }

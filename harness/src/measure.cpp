@@ -297,8 +297,6 @@ void referenceNoise(const Scenario& s, const Measurements& m, MetricMap& out) {
 // difference is the largest over lights, reasons and frames. Where both see the same positions
 // (matched mode) the two can differ only at pixels on a cone's or range's very edge.
 void cullingShares(const Scenario& s, const Measurements& m, MetricMap& out) {
-  static constexpr std::pair<const char*, float> kReasons[] = {
-      {"faces_away", 1.0f}, {"out_of_range", 2.0f}, {"outside_cone", 3.0f}};
   auto covered = [](const ChannelImage& img) -> std::optional<double> {
     const std::vector<float>* c = img.find(kCoverageChannel);
     if (!c) return std::nullopt;
@@ -314,13 +312,13 @@ void cullingShares(const Scenario& s, const Measurements& m, MetricMap& out) {
     if (!refCovered || *refCovered == 0.0 || renderCovered == 0.0) continue;
     for (uint32_t light = 0; light < s.lights.size(); ++light) {
       const std::vector<float>* culled = ref.buffers.find(channelName(LightChannel::Culled, light));
-      for (const auto& [reason, code] : kReasons) {
-        auto counter = f.counters.find(std::string("rays_skipped_") + reason + ".light" + std::to_string(light));
+      for (const auto& [reason, code] : kSkipReasons) {
+        auto counter = f.counters.find(skipCounterName(reason, light));
         if (counter == f.counters.end() || !culled) continue;
         const double rendered = counter->second / renderCovered;
         const double reference = static_cast<double>(std::count(culled->begin(), culled->end(), code)) / *refCovered;
-        shares[std::string("culled_share_") + reason + lightSuffix(light)].push_back(rendered);
-        shares[std::string("reference_culled_share_") + reason + lightSuffix(light)].push_back(reference);
+        shares["culled_share_" + std::string(reason) + lightSuffix(light)].push_back(rendered);
+        shares["reference_culled_share_" + std::string(reason) + lightSuffix(light)].push_back(reference);
         largest = std::max(largest.value_or(0.0), std::abs(rendered - reference));
       }
     }

@@ -6,6 +6,8 @@
 // again.
 #include "suite_parse_internal.h"
 
+#include <algorithm>
+
 namespace sb::detail {
 
 namespace {
@@ -143,6 +145,15 @@ void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettin
   refuseAdaptive(refuse, n, rs);
   refuseDenoiser(refuse, n, rs.denoiser);
   refuseDelays(refuse, n, rs);
+}
+
+void refuseUnusedLightScales(Reader& r, const Node& renderer, const RendererSettings& rs, const std::vector<LightTrack>& lights) {
+  auto any = [&](auto has) { return std::any_of(lights.begin(), lights.end(), [&](const LightTrack& l) { return has(l.base.type); }); };
+  const Node debug = renderer.child("debug");
+  if (rs.debug.coneScale != 1.0f && !any([](LightType t) { return t == LightType::Spot || t == LightType::Rect; }))
+    r.error(debug.child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
+  if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
+    r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
 }
 
 std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, BufferName b) {

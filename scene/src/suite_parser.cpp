@@ -463,14 +463,7 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
   sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
-  if (sc.renderer.debug.coneScale != 1.0f &&
-      std::none_of(sc.lights.begin(), sc.lights.end(), [](const LightTrack& l) { return l.base.type == LightType::Spot || l.base.type == LightType::Rect; })) {
-    r.error(s.child("renderer").child("debug").child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
-  }
-  if (sc.renderer.debug.rangeScale != 1.0f &&
-      std::all_of(sc.lights.begin(), sc.lights.end(), [](const LightTrack& l) { return l.base.type == LightType::Directional; })) {
-    r.error(s.child("renderer").child("debug").child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
-  }
+  refuseUnusedLightScales(r, s.child("renderer"), sc.renderer, sc.lights);
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
   sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);

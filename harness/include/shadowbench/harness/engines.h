@@ -14,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sb {
 
@@ -24,6 +25,18 @@ struct EngineDevice {
   std::string mesaVersion;  // empty off Mesa
   bool operator==(const EngineDevice&) const = default;
 };
+
+// Why the renderer cast no ray at a covered pixel, as its skip counters name it, with the code the
+// reference's culled channel gives the same reason (reference/src/culling.h, shared::skipReason).
+struct SkipReasonName {
+  std::string_view name;  // faces_away, out_of_range, outside_cone
+  float code;             // 1, 2, 3
+};
+inline constexpr SkipReasonName kSkipReasons[] = {{"faces_away", 1.0f}, {"out_of_range", 2.0f}, {"outside_cone", 3.0f}};
+// The counter of pixels of `light` skipped for `reason`, e.g. rays_skipped_faces_away.light0.
+inline std::string skipCounterName(std::string_view reason, size_t light) {
+  return "rays_skipped_" + std::string(reason) + ".light" + std::to_string(light);
+}
 
 struct RenderedFrame {
   ChannelImage buffers;
