@@ -15,6 +15,7 @@
 #include "vk/timer.h"
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -135,6 +136,9 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   out.width = s.width;
   out.height = s.height;
   out.frame = frame;
+  // debug.fault: the two ways a driver takes the process that called it down, for the supervisor's tests.
+  if (s.renderer.debug.fault == DebugFault::Crash) std::raise(SIGSEGV);
+  if (s.renderer.debug.fault == DebugFault::Hang) device.waitOnUnsignalledFence();
   double t = s.timeOfFrame(frame);
   FrameGeometry geometry = scene.at(t);
 

@@ -3,8 +3,12 @@
 // scene/tests/test_renderer_keys.cpp lists, for every renderer key, the test that shows its effect.
 #include "test_scenes.h"
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <set>
+#include <thread>
 
 namespace sb {
 namespace {
@@ -239,6 +243,30 @@ TEST(Settings, HistoryWeightBlendsThePreviousFrameIn) {
   for (size_t p = 0; p < a1.coverage.size(); ++p) {
     EXPECT_NEAR(b1.lights[0].visibility[p], 0.5f * a1.lights[0].visibility[p] + 0.5f * a0.lights[0].visibility[p], 1e-6f) << p;
   }
+}
+
+// What the run's supervisor is tested with (tests/isolation_e2e.sh): "crash" ends the process with
+// SIGSEGV, "hang" waits in vkWaitForFences and never returns. Each in a child process of its own.
+TEST(Settings, FaultCrashesOrHangsTheRenderer) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  Scenario crash = softEdge({{"debug", {{"fault", "crash"}}}});
+#ifdef __SANITIZE_ADDRESS__
+  // AddressSanitizer takes the SIGSEGV, reports it and aborts (ci/sanitize: abort_on_error=1).
+  EXPECT_EXIT(render(crash), ::testing::KilledBySignal(SIGABRT), "SEGV");
+#else
+  EXPECT_EXIT(render(crash), ::testing::KilledBySignal(SIGSEGV), "");
+#endif
+  Scenario hang = softEdge({{"debug", {{"fault", "hang"}}}});
+  auto stillWaiting = [&] {
+    std::thread([&] {
+      render(hang);
+      std::_Exit(1);
+    }).detach();
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    std::_Exit(7);
+  };
+  EXPECT_EXIT(stillWaiting(), ::testing::ExitedWithCode(7), "") << "the frame returned (or threw) instead of hanging";
+  EXPECT_GT(render(softEdge({{"debug", {{"fault", "none"}}}})).counters.raysTraced, 0u);
 }
 
 }  // namespace

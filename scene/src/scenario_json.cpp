@@ -130,7 +130,7 @@ Json rendererJson(const RendererSettings& r) {
                      {"adaptive_phase2_never", r.debug.adaptivePhase2Never}, {"light_size_scale", r.debug.lightSizeScale},
                      {"cone_scale", r.debug.coneScale}, {"range_scale", r.debug.rangeScale},
                      {"history_weight", r.debug.historyWeight}, {"retrace", r.debug.retrace},
-                     {"delay_ms", delay}}},
+                     {"delay_ms", delay}, {"fault", toString(r.debug.fault)}}},
   };
 }
 

@@ -27,6 +27,7 @@ constexpr EnumName<DepthMode> kDepthModes[] = {
 constexpr EnumName<ReferenceMode> kReferenceModes[] = {{"independent", ReferenceMode::Independent},
                                                        {"matched", ReferenceMode::Matched}};
 constexpr EnumName<JitterSequence> kJitterSequences[] = {{"none", JitterSequence::None}, {"halton23", JitterSequence::Halton23}};
+constexpr EnumName<DebugFault> kDebugFaults[] = {{"none", DebugFault::None}, {"crash", DebugFault::Crash}, {"hang", DebugFault::Hang}};
 constexpr EnumName<Comparison> kComparisons[] = {{"<", Comparison::Less},          {"<=", Comparison::LessEqual},
                                                  {">", Comparison::Greater},       {">=", Comparison::GreaterEqual},
                                                  {"baseline", Comparison::Baseline}};
@@ -192,6 +193,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     rs.debug.rangeScale = static_cast<float>(r.number(d, "range_scale", rs.debug.rangeScale, 0.0, 4.0));
     rs.debug.historyWeight = static_cast<float>(r.number(d, "history_weight", rs.debug.historyWeight, 0.0, 0.99));
     rs.debug.retrace = static_cast<float>(r.number(d, "retrace", rs.debug.retrace, 0.0, 8.0));
+    rs.debug.fault = r.enumeration(d, "fault", rs.debug.fault, kDebugFaults);
     if (Node delay = d.child("delay_ms"); !delay.missing()) {
       if (!delay.value().is_object()) {
         r.error(delay, "expected an object of pass name to milliseconds, got " + describe(delay.value()));
@@ -649,6 +651,7 @@ bool Scenario::still() const {
 
 std::string_view toString(DepthMode v) { return nameOf(kDepthModes, v); }
 std::string_view toString(ReferenceMode v) { return nameOf(kReferenceModes, v); }
+std::string_view toString(DebugFault v) { return nameOf(kDebugFaults, v); }
 std::string_view toString(JitterSequence v) { return nameOf(kJitterSequences, v); }
 std::string_view toString(Comparison v) { return nameOf(kComparisons, v); }
 std::string_view toString(CurveSweep v) { return nameOf(kCurveSweeps, v); }

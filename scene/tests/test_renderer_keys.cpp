@@ -45,6 +45,7 @@ const Shown kShown[] = {
     {"renderer.debug.retrace", "renderer/tests/test_settings.cpp", "Settings, RetraceTracesRaysAgainAndChangesNothing"},
     {"renderer.debug.history_weight", "renderer/tests/test_settings.cpp", "Settings, HistoryWeightBlendsThePreviousFrameIn"},
     {"renderer.debug.delay_ms", "renderer/tests/test_timing.cpp", "Timing, EveryPassIsTimedAndDelayIsAdded"},
+    {"renderer.debug.fault", "renderer/tests/test_settings.cpp", "Settings, FaultCrashesOrHangsTheRenderer"},
 };
 
 // Refused unless they hold their default, by the parser case named (scene/tests/test_suite_parser.cpp).

@@ -34,8 +34,13 @@ std::vector<std::string> deviceExtensions(VkPhysicalDevice p) {
   vkEnumerateDeviceExtensionProperties(p, nullptr, &n, nullptr);
   std::vector<VkExtensionProperties> ext(n);
   vkEnumerateDeviceExtensionProperties(p, nullptr, &n, ext.data());
+  // SHADOWBENCH_HIDE_DEVICE_EXTENSIONS (comma-separated): a test hook that makes a device without ray
+  // tracing out of one with it, to prove what a user with such a device is told (docs/reliability.md).
+  std::string hidden = std::getenv("SHADOWBENCH_HIDE_DEVICE_EXTENSIONS") ? std::getenv("SHADOWBENCH_HIDE_DEVICE_EXTENSIONS") : "";
+  hidden = "," + hidden + ",";
   std::vector<std::string> names;
-  for (const auto& e : ext) names.emplace_back(e.extensionName);
+  for (const auto& e : ext)
+    if (hidden.find("," + std::string(e.extensionName) + ",") == std::string::npos) names.emplace_back(e.extensionName);
   return names;
 }
 
@@ -105,7 +110,15 @@ Instance::Instance(bool validation) {
   ci.ppEnabledLayerNames = layers.data();
   ci.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
   ci.ppEnabledExtensionNames = extensions.data();
-  check(vkCreateInstance(&ci, nullptr, &mInstance), "vkCreateInstance (Vulkan 1.3)");
+  const VkResult created = vkCreateInstance(&ci, nullptr, &mInstance);
+  // The loader's answer when it found no driver to load: say that, not just the code.
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    const char* files = std::getenv("VK_DRIVER_FILES") ? std::getenv("VK_DRIVER_FILES") : std::getenv("VK_ICD_FILENAMES");
+    throw RenderError(std::string("no Vulkan driver: vkCreateInstance found none that offers Vulkan 1.3 (VK_ERROR_INCOMPATIBLE_DRIVER); ") +
+                      (files ? "the loader read only VK_DRIVER_FILES=" + std::string(files)
+                             : std::string("install one (ci/setup installs Mesa's lavapipe) or see `vulkaninfo`")));
+  }
+  check(created, "vkCreateInstance (Vulkan 1.3)");
   if (validation) {
     VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
@@ -371,6 +384,12 @@ void Device::submitAndWait(VkCommandBuffer cmd) const {
   check(vkQueueSubmit(mQueue, 1, &si, mFence), "vkQueueSubmit");
   check(vkWaitForFences(mDevice, 1, &mFence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   vkFreeCommandBuffers(mDevice, mPool, 1, &cmd);
+}
+
+void Device::waitOnUnsignalledFence() const {
+  check(vkResetFences(mDevice, 1, &mFence), "vkResetFences");
+  check(vkWaitForFences(mDevice, 1, &mFence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  throw RenderError("vkWaitForFences returned on a fence nothing signals");
 }
 
 }  // namespace sb::vk

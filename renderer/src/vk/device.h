@@ -75,6 +75,9 @@ class Device {
   VkCommandBuffer beginCommands() const;
   // Ends, submits and waits (the renderer runs one frame at a time), then frees the buffer.
   void submitAndWait(VkCommandBuffer cmd) const;
+  // Waits with no timeout on a fence nothing will signal: a GPU hang as the harness sees one, a
+  // Vulkan call that never returns (debug.fault "hang").
+  void waitOnUnsignalledFence() const;
 
  private:
   // The constructor's steps, in order, once mPhysical and mInfo are chosen.

@@ -28,6 +28,8 @@ struct SourceRef {
 enum class DepthMode : uint8_t { Jittered, Unjittered, Reconstructed };
 enum class ReferenceMode : uint8_t { Independent, Matched };
 enum class JitterSequence : uint8_t { None, Halton23 };
+// A renderer that dies or never returns, on purpose: what crash isolation (docs/reliability.md) is tested with.
+enum class DebugFault : uint8_t { None, Crash, Hang };
 enum class Comparison : uint8_t { Less, LessEqual, Greater, GreaterEqual, Baseline };
 // Region and BufferName are the vocabulary's (shadowbench/vocabulary/names.h). The accumulated
 // buffer is the mean of the visibility buffer over the timed frames of a still scenario, the
@@ -110,6 +112,7 @@ struct DebugSettings {
   // unlike delayMs, a host sleep the GPU timestamps never see.
   float retrace = 0.0f;
   std::map<std::string, double> delayMs;      // pass name -> extra milliseconds
+  DebugFault fault = DebugFault::None;        // each frame: SIGSEGV, or a fence wait that never returns
   bool operator==(const DebugSettings&) const = default;
 };
 
@@ -229,6 +232,7 @@ struct Suite {
 std::string_view toString(DepthMode v);
 std::string_view toString(ReferenceMode v);
 std::string_view toString(JitterSequence v);
+std::string_view toString(DebugFault v);
 std::string_view toString(Comparison v);
 std::string_view toString(CurveSweep v);
 
