@@ -9,6 +9,9 @@ add_executable(shadowbench
   devices_command.cpp
   bless_command.cpp
   run_command.cpp
+  run_supervisor.cpp
+  run_worker.cpp
+  worker_process.cpp
   calibrate_command.cpp
   engine_factory.cpp
   run_identity.cpp
@@ -26,3 +29,9 @@ target_link_libraries(shadowbench PRIVATE shadowbench::reference shadowbench::re
 target_compile_definitions(shadowbench PRIVATE SHADOWBENCH_VERSION="${PROJECT_VERSION}")
 # The binary sits at the top of the build folder: $BUILD_DIR/shadowbench.
 set_target_properties(shadowbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The supervisor's process machinery, with /bin/sh as the worker (no device needed).
+add_executable(cli_tests tests/test_worker_process.cpp worker_process.cpp)
+target_include_directories(cli_tests PRIVATE .)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(cli_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace sb::cli {
 
@@ -12,6 +14,11 @@ struct Command {
   CLI::App* sub;
   std::function<int()> run;
 };
+
+// The arguments shadowbench was started with, after the program's name: `run` starts its worker
+// processes with the same ones (run_supervisor.h).
+void setCommandLine(int argc, char** argv);
+const std::vector<std::string>& commandLine();
 
 Command addValidateCommand(CLI::App& app);
 Command addReferenceCommand(CLI::App& app);

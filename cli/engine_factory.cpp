@@ -21,6 +21,14 @@ class VulkanEngine : public RendererEngine {
     return {d.name, d.driverName, d.driverVersion, d.mesaVersion};
   }
 
+  std::string validationSummary() const override {
+    const ValidationCounts v = mRenderer.validation();
+    if (!v.enabled) return {};
+    std::string s = "validation layer: " + std::to_string(v.errors) + " errors, " + std::to_string(v.warnings) + " warnings";
+    for (const std::string& m : v.messages) s += "\n  " + m;
+    return s;
+  }
+
   void begin(const Scenario& scenario, const Scene& scene) override {
     mScenario = &scenario;
     mScene = &scene;

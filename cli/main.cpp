@@ -6,11 +6,26 @@
 #include <iostream>
 #include <vector>
 
+namespace sb::cli {
+
+namespace {
+std::vector<std::string>& storedCommandLine() {
+  static std::vector<std::string> args;
+  return args;
+}
+}  // namespace
+
+void setCommandLine(int argc, char** argv) { storedCommandLine().assign(argv + 1, argv + argc); }
+const std::vector<std::string>& commandLine() { return storedCommandLine(); }
+
+}  // namespace sb::cli
+
 int main(int argc, char** argv) {
   CLI::App app{"shadowbench: a test harness for real-time ray-traced shadows"};
   // The reference's code hash says which reference cache entries this build can use (reference.h).
   app.set_version_flag("--version", std::string("shadowbench ") + SHADOWBENCH_VERSION + "\nreference code " +
                                         std::string(sb::reference::referenceCodeHash()));
+  sb::cli::setCommandLine(argc, argv);
   app.require_subcommand(1);
   std::vector<sb::cli::Command> commands;
   commands.push_back(sb::cli::addValidateCommand(app));

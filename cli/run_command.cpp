@@ -4,6 +4,8 @@
 #include "embree_workload.h"
 #include "engine_factory.h"
 #include "run_identity.h"
+#include "run_supervisor.h"
+#include "run_worker.h"
 #include "store_options.h"
 #include "suite_input.h"
 
@@ -15,7 +17,9 @@
 #include "shadowbench/scene/suite_parser.h"
 #include "shadowbench/store/history_baseline.h"
 #include "shadowbench/store/store_sink.h"
+#include "worker_process.h"
 
+#include <csignal>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -33,6 +37,8 @@ struct RunCommandOptions {
   std::string store;  // empty: SHADOWBENCH_STORE, else no store
   bool baselineFromStore = false;
   bool gatesOnly = false;
+  bool inProcess = false;  // no worker process: a crash or hang in the renderer ends the run
+  bool worker = false;     // this process is a supervised run's worker (run_worker.h)
   size_t baselineRuns = kDefaultBaselineRuns;
   std::optional<size_t> analysisWindow;  // the store's history analysis (docs/history.md)
   std::optional<double> analysisAlpha;
@@ -92,6 +98,10 @@ BaselineScenario historyBaseline(const store::Store& s, const RunInfo& run, size
 // otherwise the lost history is.
 int storeOutcome(const store::StoreSink& sink, const store::Store& s, const RunInfo& run, int exitCode) {
   for (const std::string& e : sink.errors()) std::cerr << "error: --store: " << e << "\n";
+  if (exitCode >= kExitSignalBase) {
+    std::cerr << "the run stays incomplete in " << s.where() << ", with the scenarios that finished\n";
+    return exitCode;
+  }
   if (sink.errors().empty()) {
     std::cout << "stored: run " << run.id << " in " << s.where() << "\n";
     for (const store::Finding& f : sink.findings())
@@ -105,11 +115,38 @@ int storeOutcome(const store::StoreSink& sink, const store::Store& s, const RunI
   return exitCode == kExitGateFailed ? kExitGateFailed : kExitStoreError;
 }
 
+// The lookup the gates' baselines come from: the store's history with --baseline-from-store, else
+// the baseline folder.
+BaselineLookup baselineLookup(const RunCommandOptions& o, const store::Store* resultStore, const RunInfo& run, const HistoryOptions& history) {
+  return [&o, resultStore, run, history](const Suite& suite, const Scenario& scenario) -> std::optional<BaselineScenario> {
+    if (o.baselineFromStore) return historyBaseline(*resultStore, run, o.baselineRuns, history, suite, scenario);
+    std::optional<StoredBaseline> b = folderBaseline(o.baseline, suite, scenario);
+    if (!b) return std::nullopt;
+    BaselineScenario with = std::move(b->data);
+    with.source = b->blessed;
+    return with;
+  };
+}
+
+// This binary with the run's own arguments and --worker: the worker reads the same suites and options.
+std::vector<std::string> workerArgv() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::vector<std::string> argv{ec ? std::string("/proc/self/exe") : self.string()};
+  for (const std::string& a : commandLine()) argv.push_back(a);
+  argv.push_back("--worker");
+  return argv;
+}
+
 int runRun(const RunCommandOptions& o) {
   RunOptions ro;
   ro.scenarioGlob = o.glob;
   if (!parseShard(o.identity.shard, ro.shardIndex, ro.shardCount)) {
     std::cerr << "error: --shard: expected K/N with 1 <= K <= N, got \"" << o.identity.shard << "\"\n";
+    return kExitBadInput;
+  }
+  if (o.worker && o.inProcess) {
+    std::cerr << "error: --worker: a worker is the process --in-process runs without\n";
     return kExitBadInput;
   }
   std::optional<std::vector<Suite>> read = readSuites(o.suites);
@@ -134,25 +171,46 @@ int runRun(const RunCommandOptions& o) {
     std::cerr << "error: --baseline-from-store: no store: give --store URI or set SHADOWBENCH_STORE\n";
     return kExitBadInput;
   }
+  // The suite's cost gates share its family-wise significance level (history_gate.h).
+  HistoryOptions history;
+  history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
+  std::unique_ptr<store::Store> resultStore;
+  if (o.worker) {
+    // The worker reads the store only for its scenarios' baselines; the supervisor writes the run.
+    if (o.baselineFromStore && !openNamedStore(o.store, resultStore)) return kExitStoreError;
+    return runWorker(o.engines, suites, ro, [&](const RunInfo& run) { return baselineLookup(o, resultStore.get(), run, history); });
+  }
   // The store first: a store that cannot be opened (or is newer than this build) stops the run
   // before any work, with nothing written to it.
-  std::unique_ptr<store::Store> resultStore;
   if (!openNamedStore(o.store, resultStore)) return kExitStoreError;
 
-  std::optional<Engines> engines = makeEngines(o.engines);
-  if (!engines) return kExitScenarioError;
-  std::unique_ptr<RendererEngine>& renderer = engines->renderer;
-  std::unique_ptr<ReferenceEngine>& reference = engines->reference;
   ro.run = runIdentity(o.suites, o.identity);
-  ro.run.device = renderer->device();
-  // Before any scenario, on the same device and in the same process: the yardstick cost series are
-  // also read against (machine_workload.h). A renderer that cannot draw it will fail the scenarios
-  // too, and say why there; the run goes on without the yardstick.
-  try {
-    ro.run.workloadMs = measureMachineWorkload(*renderer, embreeWorkloadLoop());
-  } catch (const std::exception& e) {
-    std::cerr << "warning: the machine workload failed, costs will have no machine ratio: " << e.what() << "\n";
+  std::optional<Engines> engines;
+  std::optional<InterruptGuard> interrupts;
+  std::optional<Supervisor> supervisor;
+  // Before any scenario, on the same device and in the process that renders them: the yardstick cost
+  // series are also read against (machine_workload.h). A renderer that cannot draw it will fail the
+  // scenarios too, and say why there; the run goes on without the yardstick.
+  std::string workloadError;
+  if (o.inProcess) {
+    engines = makeEngines(o.engines);
+    if (!engines) return kExitScenarioError;
+    ro.run.device = engines->renderer->device();
+    try {
+      ro.run.workloadMs = measureMachineWorkload(*engines->renderer, embreeWorkloadLoop());
+    } catch (const std::exception& e) {
+      workloadError = e.what();
+    }
+  } else {
+    interrupts.emplace();
+    supervisor.emplace(workerArgv());
+    int code = kExitScenarioError;
+    std::optional<EngineDevice> device = supervisor->start(code);
+    if (!device) return code;
+    ro.run.device = *device;
+    ro.run.workloadMs = supervisor->workload(workloadError);
   }
+  if (!workloadError.empty()) std::cerr << "warning: the machine workload failed, costs will have no machine ratio: " << workloadError << "\n";
   ReportFilesSink report(out, ro.run, HtmlOptions{o.out, "shadowbench", o.baseline});
   // The runner puts the baseline the gates compared with in each result, so report.html shows that
   // one: with --baseline-from-store the history, not a folder baseline that may also exist.
@@ -165,23 +223,22 @@ int runRun(const RunCommandOptions& o) {
   if (o.analysisDriftAlpha) analysis.series.drift.alpha = *o.analysisDriftAlpha;
   if (resultStore) sinks.push_back(&storeSink.emplace(*resultStore, std::filesystem::absolute(out).string(), analysis));
   SinkList sink(sinks);
-  // The suite's cost gates share its family-wise significance level (history_gate.h).
-  HistoryOptions history;
-  history.alpha = perGateAlpha(kDefaultFamilyAlpha, std::max<size_t>(1, costGateCount(suites)));
-  BaselineLookup baselines = [&](const Suite& suite, const Scenario& scenario) -> std::optional<BaselineScenario> {
-    if (o.baselineFromStore) return historyBaseline(*resultStore, ro.run, o.baselineRuns, history, suite, scenario);
-    std::optional<StoredBaseline> b = folderBaseline(o.baseline, suite, scenario);
-    if (!b) return std::nullopt;
-    BaselineScenario with = std::move(b->data);
-    with.source = b->blessed;
-    return with;
-  };
   RunSummary summary;
   try {
-    summary = runSuites(suites, *renderer, *reference, baselines, ro, sink);
+    if (supervisor) {
+      summary = supervisor->run(suites, ro, sink);
+    } else {
+      summary = runSuites(suites, *engines->renderer, *engines->reference, baselineLookup(o, resultStore.get(), ro.run, history), ro, sink);
+      if (const std::string v = engines->renderer->validationSummary(); !v.empty()) std::cerr << v << "\n";
+    }
   } catch (const store::StoreError& e) {  // from runBegin: nothing has run yet
     std::cerr << "error: --store: " << e.what() << "\n";
     return kExitStoreError;
+  }
+  if (summary.exitCode >= kExitSignalBase) {
+    const char* name = ::sigabbrev_np(summary.exitCode - kExitSignalBase);
+    std::cerr << "interrupted by SIG" << (name ? name : "?") << ": the " << summary.results.size()
+              << " finished scenarios are in the reports, the rest did not run\n";
   }
   std::cout << "report: " << (out / "report.html").string() << " (also report.json, junit.xml, benchmark.json in " << out.string() << ")\n";
   return storeSink ? storeOutcome(*storeSink, *resultStore, ro.run, summary.exitCode) : summary.exitCode;
@@ -211,6 +268,10 @@ Command addRunCommand(CLI::App& app) {
       ->check(CLI::Range(1e-12, 0.5));
   sub->add_option("--branch", o->identity.branch, "The branch the run is from (default: the CI's variables, else git)");
   sub->add_option("--run-group", o->identity.group, "Ties the shards of one run together (default: $SHADOWBENCH_RUN_GROUP, the CI's pipeline id, else the run's id)");
+  sub->add_flag("--in-process", o->inProcess,
+                "Render in this process, not a supervised worker: a crash or hang in the renderer or driver then ends the whole run (for debuggers)");
+  // Internal: the supervised run starts its worker processes with the run's arguments and this.
+  sub->add_flag("--worker", o->worker)->group("");
   sub->add_option("--device", o->engines.device, "Vulkan device name or index");
   sub->add_option("--cache", o->engines.cache, "Reference cache folder");
   return {sub, [o] { return runRun(*o); }};

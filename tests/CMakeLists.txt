@@ -38,6 +38,23 @@ add_test(NAME e2e.store_import COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_import_
 set_tests_properties(e2e.store_import PROPERTIES LABELS e2e)
 add_test(NAME e2e.run_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-e2e)
 set_tests_properties(e2e.run_smoke PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
+add_test(NAME e2e.isolation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isolation_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/isolation)
+set_tests_properties(e2e.isolation PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
+# No Vulkan driver at all, and a device whose ray tracing is hidden by the renderer's test hook: a
+# clear message and exit 3 (docs/exit-codes.md); the Embree reference needs no device.
+set(no_driver VK_DRIVER_FILES=${data}/no_such_vulkan_driver.json)
+add_test(NAME e2e.run_without_vulkan_driver
+         COMMAND ${CMAKE_COMMAND} -E env ${no_driver} ${expect} 3 "error: no Vulkan driver" -- ${sb} run ${data}/suites/faults.json
+                 --scenario before --out ${CMAKE_CURRENT_BINARY_DIR}/no-driver)
+add_test(NAME e2e.reference_without_vulkan_driver
+         COMMAND ${CMAKE_COMMAND} -E env ${no_driver} ${expect} 0 "^before: (rendered|from cache), 1 frame" -- ${sb} reference ${data}/suites/faults.json
+                 --scenario before --cache ${CMAKE_CURRENT_BINARY_DIR}/no-driver-cache --out ${CMAKE_CURRENT_BINARY_DIR}/no-driver-reference)
+add_test(NAME e2e.run_without_ray_tracing
+         COMMAND ${CMAKE_COMMAND} -E env SHADOWBENCH_HIDE_DEVICE_EXTENSIONS=VK_KHR_ray_tracing_pipeline
+                 ${expect} 3 "^  .+: VK_KHR_ray_tracing_pipeline$" -- ${sb} run ${data}/suites/faults.json
+                 --scenario before --out ${CMAKE_CURRENT_BINARY_DIR}/no-ray-tracing)
+set_tests_properties(e2e.run_without_vulkan_driver e2e.reference_without_vulkan_driver PROPERTIES LABELS e2e WORKING_DIRECTORY ${SHADOWBENCH_SOURCE_DIR})
+set_tests_properties(e2e.run_without_ray_tracing PROPERTIES LABELS "e2e;lavapipe" WORKING_DIRECTORY ${SHADOWBENCH_SOURCE_DIR})
 add_test(NAME e2e.reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference-e2e)
 set_tests_properties(e2e.reference PROPERTIES LABELS e2e TIMEOUT 300)
 add_test(NAME e2e.device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # `shadowbench run` on lavapipe: the smoke suite exits 0 with every control failing as it should and
-# writes a report that matches its schema and a junit.xml; a suite with a powerless control exits 1.
+# writes a report that matches its schema and a junit.xml, with no message from the validation layer;
+# a suite with a powerless control exits 1.
 set -euo pipefail
 sb=$1 root=$2 work=$3
 rm -rf "$work/out" && mkdir -p "$work"
 export MESA_SHADER_CACHE_DIR=$work/mesa-cache
-"$sb" run "$root/suites/smoke.json" --out "$work/out/smoke" --cache "$work/reference-cache" | tee "$work/smoke.log"
+# With the Vulkan validation layer on: the worker's count of its messages, at its exit, must be zero.
+SHADOWBENCH_VALIDATION=1 "$sb" run "$root/suites/smoke.json" --out "$work/out/smoke" --cache "$work/reference-cache" 2>&1 | tee "$work/smoke.log"
 grep -q '^pass  smoke/jitter-flicker' "$work/smoke.log"
+grep -q '^validation layer: 0 errors, 0 warnings$' "$work/smoke.log"
 python3 - "$root/reports/schema/report.schema.json" "$work/out/smoke/report.json" <<'PY'
 import json, sys, jsonschema
 schema, report = (json.load(open(p)) for p in sys.argv[1:3])

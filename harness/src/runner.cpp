@@ -171,27 +171,31 @@ std::vector<std::pair<size_t, size_t>> selectScenarios(const std::vector<Suite>&
   return out;
 }
 
+ScenarioResult runScenario(const Suite& suite, const Scenario& s, RendererEngine& renderer, ReferenceEngine& reference,
+                           const BaselineLookup& baselines, const RunOptions& o) {
+  ScenarioResult r;
+  r.name = s.name;
+  r.suite = suite.name;
+  r.suiteFile = suite.file;
+  r.description = s.description;
+  auto start = Clock::now();
+  try {
+    runOne(suite, s, renderer, reference, baselines, o, r);
+  } catch (const std::exception& e) {
+    r.status = Status::Error;
+    r.error = e.what();
+  }
+  r.seconds = secondsSince(start);
+  return r;
+}
+
 RunSummary runSuites(const std::vector<Suite>& suites, RendererEngine& renderer, ReferenceEngine& reference,
                      const BaselineLookup& baselines, const RunOptions& o, ResultSink& sink) {
   RunSummary summary;
   RunInfo run = o.run;
   sink.runBegin(run);
   for (auto [i, j] : selectScenarios(suites, o)) {
-    const Suite& suite = suites[i];
-    const Scenario& s = suite.scenarios[j];
-    ScenarioResult r;
-    r.name = s.name;
-    r.suite = suite.name;
-    r.suiteFile = suite.file;
-    r.description = s.description;
-    auto start = Clock::now();
-    try {
-      runOne(suite, s, renderer, reference, baselines, o, r);
-    } catch (const std::exception& e) {
-      r.status = Status::Error;
-      r.error = e.what();
-    }
-    r.seconds = secondsSince(start);
+    ScenarioResult r = runScenario(suites[i], suites[i].scenarios[j], renderer, reference, baselines, o);
     sink.scenarioDone(r);
     summary.results.push_back(std::move(r));
   }
@@ -224,5 +228,7 @@ int exitCodeFor(const std::vector<ScenarioResult>& results) {
   if (inconclusive) return kExitInconclusive;
   return kExitOk;
 }
+
+int interruptedExitCode(int signal) { return kExitSignalBase + signal; }
 
 }  // namespace sb

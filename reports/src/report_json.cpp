@@ -1,6 +1,7 @@
 #include "shadowbench/reports/report_json.h"
 
 #include <chrono>
+#include <csignal>
 #include <ctime>
 #include <stdexcept>
 
@@ -106,10 +107,11 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
   for (const ScenarioResult& r : results)
     for (const auto& [part, s] : r.harnessSeconds) seconds[part] += s;
   Json runJ = runIdentityJson(run);
+  if (run.interruptedBy == SIGINT || run.interruptedBy == SIGTERM) runJ["interrupted_by"] = run.interruptedBy == SIGINT ? "SIGINT" : "SIGTERM";
   runJ["machine_workload_ms"] = run.workloadMs;
   runJ["harness_seconds"] = seconds;
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
-              {"exit_code", exitCodeFor(results)}};
+              {"exit_code", run.interruptedBy != 0 ? interruptedExitCode(run.interruptedBy) : exitCodeFor(results)}};
 }
 
 }  // namespace sb

@@ -3,6 +3,8 @@
 #include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/vocabulary/files.h"
 
+#include <csignal>
+
 namespace sb {
 
 namespace {
@@ -204,6 +206,10 @@ ReadReport readReportJson(const nlohmann::ordered_json& j, const std::string& na
   out.run.cpuModel = r.optStr(run, "cpu_model");
   if (std::string shard = r.optStr(run, "shard"); !shard.empty()) out.run.shard = shard;
   out.run.end = r.optStr(run, "end");
+  if (const std::string by = r.optStr(run, "interrupted_by"); !by.empty()) {
+    if (by != "SIGINT" && by != "SIGTERM") throw InputError(name, "run.interrupted_by", "expected SIGINT or SIGTERM, got \"" + by + "\"");
+    out.run.interruptedBy = by == "SIGINT" ? SIGINT : SIGTERM;
+  }
   if (run.contains("suites") && run["suites"].is_array())
     for (const Json& s : run["suites"])
       if (s.is_string()) out.run.suites.push_back(s.get<std::string>());

@@ -17,6 +17,7 @@ void StoreSink::scenarioDone(const ScenarioResult& r) {
 
 void StoreSink::runFinish(const RunInfo& run) {
   if (!mErrors.empty()) return;  // incomplete: a run with scenarios missing is no baseline
+  if (run.interruptedBy != 0) return;  // the same for one a signal stopped
   try {
     mStore.finishRun(run);
     mFindings = mStore.analyseRun(run.id, mAnalysis);

@@ -54,6 +54,9 @@ class RendererEngine {
   // A frame rendered only for its pass times (timing_frames): an engine may skip turning its
   // buffers into images no metric reads.
   virtual std::map<std::string, double> renderForTiming(uint32_t frame) { return render(frame).passMs; }
+  // With a validation layer on (SHADOWBENCH_VALIDATION=1): its message counts so far and the first
+  // messages, e.g. "validation layer: 0 errors, 0 warnings"; empty when none is on.
+  virtual std::string validationSummary() const { return {}; }
 };
 
 struct ReferenceFrame {

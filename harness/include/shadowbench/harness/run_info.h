@@ -29,6 +29,9 @@ struct RunInfo {
   // store keeps them so cost series can be read as ratios to them.
   std::map<std::string, double> workloadMs;
   int exitCode = -1;            // -1 while the run goes on
+  // The signal (SIGINT, SIGTERM) that stopped the run before its last scenario; 0 when none did.
+  // The finished scenarios stay in the reports; the one in flight and those after it are not there.
+  int interruptedBy = 0;
   double reportSeconds = 0.0;   // spent writing the report files so far (all writes before this one)
 
   // The group a run belongs to: its own id when none was given (a lone run is its own group).

@@ -72,11 +72,19 @@ struct RunSummary {
 // Scenarios the options select, in suite order: (suite index, scenario index).
 std::vector<std::pair<size_t, size_t>> selectScenarios(const std::vector<Suite>& suites, const RunOptions& o);
 
+// One scenario of a suite, whatever happens in it: an exception makes it `error` with the reason.
+// What runSuites does for each selected scenario, and what a worker process does for its supervisor.
+ScenarioResult runScenario(const Suite& suite, const Scenario& scenario, RendererEngine& renderer, ReferenceEngine& reference,
+                           const BaselineLookup& baselines, const RunOptions& options);
+
 RunSummary runSuites(const std::vector<Suite>& suites, RendererEngine& renderer, ReferenceEngine& reference,
                      const BaselineLookup& baselines, const RunOptions& options, ResultSink& sink);
 
 // 0 all pass, 1 a gate failed or a control passed, 3 an error and no failure, 4 only inconclusive
 // results remained (docs/exit-codes.md).
 int exitCodeFor(const std::vector<ScenarioResult>& results);
+// A run a signal stopped exits as a shell reports a process that signal ended: 128 + its number
+// (130 for SIGINT, 143 for SIGTERM), whatever the finished scenarios' verdicts.
+int interruptedExitCode(int signal);
 
 }  // namespace sb

@@ -10,6 +10,7 @@ enum ExitCode : int {
   kExitScenarioError = 3,  // a scenario errored and none failed
   kExitInconclusive = 4,   // only inconclusive results remained after the reruns
   kExitStoreError = 5,     // the results store could not be opened or written; the report files are whole
+  kExitSignalBase = 128,   // a run SIGINT or SIGTERM stopped: 128 + the signal's number, as a shell says it
 };
 
 }  // namespace sb
