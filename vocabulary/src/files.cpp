@@ -2,11 +2,14 @@
 
 #include "shadowbench/vocabulary/diagnostics.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 namespace sb {
 
@@ -43,13 +46,35 @@ void writeFileAtomically(const fs::path& file, const std::function<void(const fs
   }
 }
 
+namespace {
+
+// Every byte of `text` in `tmp`, or an error naming `file` with the system's reason: a stream would
+// say only that it failed, and "No space left on device" or "Permission denied" is what a person
+// needs to read. Some file systems report a full disk only at close, so that is checked too.
+void writeAll(const fs::path& tmp, std::string_view text, const fs::path& file) {
+  auto fail = [&](int err) {
+    throw std::runtime_error(file.string() + ": cannot write: " + std::error_code(err, std::generic_category()).message());
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail(errno);
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      fail(err);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) fail(errno);
+}
+
+}  // namespace
+
 void writeFileAtomically(const fs::path& file, std::string_view text) {
-  writeFileAtomically(file, [&](const fs::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(file.string() + ": cannot write");
-  });
+  writeFileAtomically(file, [&](const fs::path& tmp) { writeAll(tmp, text, file); });
 }
 
 }  // namespace sb

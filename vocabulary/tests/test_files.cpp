@@ -1,6 +1,8 @@
 #include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/vocabulary/files.h"
 
+#include "file_size_limit.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -45,6 +47,25 @@ TEST(Files, AFailedWriterKeepsTheOldFile) {
                                    }),
                std::runtime_error);
   EXPECT_EQ(slurp(d / "a.txt"), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  fs::remove_all(d);
+}
+
+// A full disk in the middle of a write: the error names the file and says why, the old file is still
+// whole, and no temporary is left beside it.
+TEST(Files, AWriteThatRunsOutOfSpaceSaysWhyAndKeepsTheOldFile) {
+  fs::path d = freshDir("full");
+  writeFileAtomically(d / "report.json", std::string_view("{\"scenarios\": 1}"));
+  const std::string bigger(64 * 1024, 'x');
+  try {
+    const test::FileSizeLimit full(16 * 1024);
+    writeFileAtomically(d / "report.json", bigger);
+    FAIL() << "a write past the file size limit succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((d / "report.json").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(d / "report.json"), "{\"scenarios\": 1}");
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
   fs::remove_all(d);
 }
