@@ -1,5 +1,7 @@
 #include "shadowbench/image/channel_image.h"
+#include "shadowbench/vocabulary/files.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -17,12 +19,19 @@ namespace {
 
 uint8_t toByte(float encoded) { return static_cast<uint8_t>(std::lround(std::clamp(encoded, 0.0f, 1.0f) * 255.0f)); }
 
+// The PNG is encoded in memory and written by writeFileAtomically: OpenImageIO 2.4's PNG writer does
+// not check its writes, and reported success on a full disk with the file cut short. Written this
+// way a failure says why, and the file is either the old one or the whole new one.
 void writePng(const std::filesystem::path& file, uint32_t width, uint32_t height, int channels, const uint8_t* data) {
-  auto out = OIIO::ImageOutput::create(file.string());
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create("png");
   OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), channels, OIIO::TypeDesc::UINT8);
-  if (!out || !out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, data) || !out->close()) {
+  if (!out || !out->set_ioproxy(&memory) || !out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, data) ||
+      !out->close()) {
     throw std::runtime_error(file.string() + ": cannot write PNG: " + (out ? out->geterror() : OIIO::geterror()));
   }
+  writeFileAtomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace

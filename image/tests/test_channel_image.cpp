@@ -1,10 +1,13 @@
 #include "shadowbench/image/channel_image.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
+#include "file_size_limit.h"
+
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 
 namespace sb {
 namespace {
@@ -75,6 +78,68 @@ TEST(ChannelImage, PngGreyIsSrgbEncoded) {
   EXPECT_EQ(px[1], 188);  // sRGB(0.5) = 0.7354
   EXPECT_EQ(px[2], 255);
   EXPECT_NEAR(linearToSrgb(0.5f), 0.7354f, 1e-4f);
+}
+
+// The files of a folder, temporaries included.
+std::vector<std::string> filesIn(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Noise does not compress: its PNG and EXR are larger than the cap the tests below set.
+std::vector<float> noise(size_t n) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<float> v(n);
+  for (float& x : v) x = u(rng);
+  return v;
+}
+
+// A full disk while a PNG is written: an error that names the file and says why, the PNG written
+// before still whole, no temporary left. OpenImageIO 2.4's PNG writer reports success on a short
+// write, so without a check of our own the run kept a truncated preview as if it were whole.
+TEST(ChannelImage, APngWriteThatRunsOutOfSpaceFailsAndKeepsTheOldFile) {
+  const fs::path dir = tempDir() / "full-png";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path f = dir / "preview.png";
+  writePngGrey(f, 3, 1, {0.0f, 0.5f, 1.0f});
+  const auto before = fs::file_size(f);
+  try {
+    const test::FileSizeLimit full(4096);
+    writePngGrey(f, 128, 128, noise(128 * 128));
+    FAIL() << "a PNG larger than the file size limit was written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(filesIn(dir), std::vector<std::string>{"preview.png"});
+  EXPECT_EQ(fs::file_size(f), before);
+  auto in = OIIO::ImageInput::open(f.string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 3);
+}
+
+TEST(ChannelImage, AnExrWriteThatRunsOutOfSpaceFailsAndKeepsTheOldFile) {
+  const fs::path dir = tempDir() / "full-exr";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path f = dir / "frame.exr";
+  writeExr(f, sample());
+  ChannelImage big(128, 128);
+  big.add("V.0") = noise(128 * 128);
+  try {
+    const test::FileSizeLimit full(4096);
+    writeExr(f, big);
+    FAIL() << "an EXR larger than the file size limit was written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(filesIn(dir), std::vector<std::string>{"frame.exr"});
+  EXPECT_EQ(readExr(f).width, 5u);
 }
 
 }  // namespace
