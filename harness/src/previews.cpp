@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 namespace sb {
@@ -61,20 +62,22 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
   if (!test || !truth) return;
   fs::path rel = fs::path(suite.name) / s.name;
   fs::create_directories(o.outDir / rel);
-  auto record = [&](const std::string& role) {
-    fs::path file = rel / (role + ".png");
+  // An image is listed once it is whole on disk: a write that fails (a full disk) throws, and the
+  // scenario's report must not point at a file that is not there.
+  auto save = [&](const std::string& role, const std::function<void(const fs::path&)>& write) {
+    const fs::path file = rel / (role + ".png");
+    write(o.outDir / file);
     r.images[role] = file.generic_string();
-    return o.outDir / file;
   };
 
   std::vector<float> diff(test->size());
   for (size_t i = 0; i < diff.size(); ++i) diff[i] = std::abs((*test)[i] - (*truth)[i]);
   const std::pair<const char*, const std::vector<float>*> greys[] = {{"renderer", test}, {"reference", truth}, {"difference", &diff}};
-  for (const auto& [role, values] : greys) writePngGrey(record(role), s.width, s.height, *values);
+  for (const auto& [role, values] : greys) save(role, [&](const fs::path& f) { writePngGrey(f, s.width, s.height, *values); });
 
   // The same error map the flip_* metrics pool (flip.h), on its own absolute [0, 1] scale.
   std::vector<float> flip = flipErrorMap(greyFromLinear(*truth, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.measure.flip);
-  writePngRgb8(record("flip"), s.width, s.height, magmaImage(flip, kFlipScaleMax));
+  save("flip", [&](const fs::path& f) { writePngRgb8(f, s.width, s.height, magmaImage(flip, kFlipScaleMax)); });
   r.imageScales["flip"] = kFlipScaleMax;
 
   std::vector<std::vector<float>> timed;
@@ -83,11 +86,12 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
   // Every timed frame must have the channel, or index k would not be timed frame k.
   if (timed.size() != m.frames.size()) return;
   if (timed.size() >= 2) {
-    writePngRgb8(record("temporal_std"), s.width, s.height, magmaImage(temporalStd(timed, test->size()), kTemporalStdScaleMax));
+    save("temporal_std",
+         [&](const fs::path& f) { writePngRgb8(f, s.width, s.height, magmaImage(temporalStd(timed, test->size()), kTemporalStdScaleMax)); });
     r.imageScales["temporal_std"] = kTemporalStdScaleMax;
   }
   for (uint32_t f : frameStripIndices(static_cast<uint32_t>(timed.size())))
-    writePngGrey(record("frame_" + std::to_string(f)), s.width, s.height, timed[f]);
+    save("frame_" + std::to_string(f), [&](const fs::path& file) { writePngGrey(file, s.width, s.height, timed[f]); });
 }
 
 }  // namespace sb

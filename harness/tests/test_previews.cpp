@@ -4,10 +4,14 @@
 
 #include "shadowbench/image/magma.h"
 
+#include "file_size_limit.h"
+
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+
+#include <random>
 
 namespace sb {
 namespace {
@@ -118,6 +122,50 @@ TEST(Previews, AScenarioGatedOnTheDenoisedBufferShowsIt) {
   writeImages(o, suite, s, m, r);
   EXPECT_EQ(readRgb8(o.outDir / r.images["difference"], iw, ih).at(0), 0);
   EXPECT_EQ(readRgb8(o.outDir / r.images["frame_1"], iw, ih).at(0), 255);
+  fs::remove_all(o.outDir);
+}
+
+// A full disk while the previews are written: the error names the file and says why (the runner
+// records it as the scenario's error), no image is listed that is not whole on disk, and no
+// temporary is left in the run folder.
+TEST(Previews, AFullDiskIsAnErrorAndListsOnlyWholeImages) {
+  const uint32_t w = 64, h = 64;
+  Scenario s = oneLight("full", w, h);
+  Suite suite;
+  suite.name = "unit";
+  // Noise, so no PNG compresses below the cap.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  Measurements m;
+  for (uint32_t k = 0; k < 2; ++k) {
+    RenderedFrame f;
+    f.buffers = ChannelImage(w, h);
+    for (float& v : f.buffers.add("V.0")) v = u(rng);
+    m.frames.push_back(f);
+  }
+  ReferenceFrame ref;
+  ref.buffers = ChannelImage(w, h);
+  for (float& v : ref.buffers.add("V.0")) v = u(rng);
+  m.references[0] = ref;
+  RunOptions o;
+  o.outDir = fs::temp_directory_path() / ("sb-previews-full-" + std::to_string(::getpid()));
+  fs::remove_all(o.outDir);
+  ScenarioResult r;
+  try {
+    const test::FileSizeLimit full(2048);
+    writeImages(o, suite, s, m, r);
+    FAIL() << "previews larger than the file size limit were written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unit/full/"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+  }
+  for (const auto& [role, path] : r.images) {
+    int iw = 0, ih = 0;
+    EXPECT_EQ(readRgb8(o.outDir / path, iw, ih).size(), static_cast<size_t>(w) * h) << role << ": listed, not whole on disk";
+  }
+  for (const auto& e : fs::recursive_directory_iterator(o.outDir)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
   fs::remove_all(o.outDir);
 }
 
