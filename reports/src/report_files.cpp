@@ -4,6 +4,7 @@
 #include "shadowbench/reports/junit.h"
 
 #include <chrono>
+#include <functional>
 
 namespace sb {
 
@@ -30,11 +31,22 @@ void ReportFilesSink::writeFinished(const RunInfo& run, std::vector<ScenarioResu
 
 void ReportFilesSink::write() {
   auto start = std::chrono::steady_clock::now();
+  mWriteError.clear();
+  // Each file is tried even when one before it failed: a CI that reads only junit.xml gets the
+  // newest one that could be written.
+  auto attempt = [&](const char* name, const std::function<std::string()>& text) {
+    const std::string body = text();
+    try {
+      writeFileAtomically(mDir / name, body);
+    } catch (const std::exception& e) {
+      if (mWriteError.empty()) mWriteError = e.what();
+    }
+  };
   // report.json first: it is the record; the others are views of it.
-  writeFileAtomically(mDir / "report.json", reportJson(mRun, mResults).dump(2) + "\n");
-  writeFileAtomically(mDir / "report.html", reportHtml(mRun, mResults, mHtml));
-  writeFileAtomically(mDir / "benchmark.json", benchmarkJson(mRun, mResults).dump(2) + "\n");
-  writeFileAtomically(mDir / "junit.xml", junitXml(mResults));
+  attempt("report.json", [&] { return reportJson(mRun, mResults).dump(2) + "\n"; });
+  attempt("report.html", [&] { return reportHtml(mRun, mResults, mHtml); });
+  attempt("benchmark.json", [&] { return benchmarkJson(mRun, mResults).dump(2) + "\n"; });
+  attempt("junit.xml", [&] { return junitXml(mResults); });
   mRun.reportSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -6,10 +6,13 @@
 #include "shadowbench/reports/report_files.h"
 #include "shadowbench/reports/report_json.h"
 
+#include "file_size_limit.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace sb {
@@ -65,6 +68,35 @@ TEST(ReportFiles, EveryFileIsRewrittenAfterEveryScenario) {
   EXPECT_EQ(last["run"]["end"], "2026-12-13T17:00:00Z");
   EXPECT_NE(readFile(dir / "report.html").find("id=\"s-smoke-weak-control\""), std::string::npos);
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+// A full disk after the first scenario: the write fails without stopping the run (the sink keeps
+// the error for the command to report), every file still holds the first scenario whole, no
+// temporary is left, and the next write that succeeds holds every result, the one whose write
+// failed included.
+TEST(ReportFiles, AFailedWriteKeepsTheLastWholeReportAndTheNextWriteCatchesUp) {
+  fs::path dir = fs::temp_directory_path() / ("sb-report-full-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ReportFilesSink sink(dir, sampleRun());
+  auto results = sampleResults();
+  sink.scenarioDone(results[0]);
+  EXPECT_EQ(sink.writeError(), "");
+  std::map<std::string, std::string> before;
+  for (const char* f : {"report.json", "report.html", "benchmark.json", "junit.xml"}) before[f] = readFile(dir / f);
+  {
+    const test::FileSizeLimit full(1);
+    EXPECT_NO_THROW(sink.scenarioDone(results[1]));
+  }
+  EXPECT_NE(sink.writeError().find((dir / "report.json").string()), std::string::npos) << sink.writeError();
+  EXPECT_NE(sink.writeError().find("File too large"), std::string::npos) << sink.writeError();
+  for (const auto& [f, text] : before) EXPECT_EQ(readFile(dir / f), text) << f << " is not the last whole one";
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir / "report.json"))["scenarios"].size(), 1u);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  sink.scenarioDone(results[2]);
+  EXPECT_EQ(sink.writeError(), "");
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir / "report.json"))["scenarios"].size(), 3u);
   fs::remove_all(dir);
 }
 
