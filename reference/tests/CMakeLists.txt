@@ -14,8 +14,13 @@ add_executable(reference_tests
   test_culling_reasons.cpp
 )
 # The tests reach the private headers too.
-target_include_directories(reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+target_include_directories(reference_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src ${SHADOWBENCH_SOURCE_DIR}/tests/support)
 target_link_libraries(reference_tests PRIVATE shadowbench::reference GTest::gtest_main)
+# The second process of the cache's two-runs-at-once tests.
+add_executable(reference_cache_worker cache_worker.cpp)
+target_link_libraries(reference_cache_worker PRIVATE shadowbench::reference)
+add_dependencies(reference_tests reference_cache_worker)
+target_compile_definitions(reference_tests PRIVATE SB_CACHE_WORKER="$<TARGET_FILE:reference_cache_worker>")
 gtest_discover_tests(reference_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The baseline clones alone (reference_baseline), checked here too, where the CPU would

@@ -7,7 +7,11 @@
 // named by the key holding each frame's EXR and PNG and a manifest with every file's size and
 // content hash. An entry that does not match its manifest (truncated, corrupted, missing files) is
 // removed and rendered again, never used. Entries are written to a temporary folder and renamed into
-// place, so a reader never sees half an entry.
+// place, so a reader never sees half an entry, and a writer that fails (a full disk) or is killed
+// leaves none. One process at a time works on an entry (an flock on <cache>/locks/<key>): a second
+// run that needs it waits and reads it, and a temporary folder of a key whose lock is held is a dead
+// writer's, removed. A cache folder that cannot be written still serves its entries; a missing one
+// is then an error, said before anything renders.
 #include "shadowbench/reference/reference.h"
 
 #include <filesystem>
@@ -46,9 +50,11 @@ class ReferenceCache {
   static std::filesystem::path defaultDirectory();
 
   const std::filesystem::path& dir() const { return mDir; }
-  // A valid entry, or nullopt (an invalid one is removed first).
+  // A valid entry, or nullopt (an invalid one is removed first, where the cache can be written).
   std::optional<CacheEntry> find(const Scenario& scenario) const;
-  // The cached entry, or renders it (progress covers the whole scenario) and stores it.
+  // The cached entry, or renders it (progress covers the whole scenario) and stores it. Waits while
+  // another process works on the same entry. Throws std::runtime_error naming the cache folder when
+  // the entry cannot be stored (not writable, a full disk); nothing of it is left behind then.
   // Independent mode only (a matched scenario throws: it needs the renderer's G-buffer).
   CacheEntry get(const Scenario& scenario, const RenderOptions& options = {}, const ProgressFn& progress = {}) const;
   // Matched mode: the entry of one frame from the renderer's G-buffer of that frame.
