@@ -2,11 +2,16 @@
 #include "commands.h"
 
 #include "shadowbench/reference/reference.h"
+#include "shadowbench/vocabulary/diagnostics.h"
 
+#include <csignal>
 #include <iostream>
 #include <vector>
 
 int main(int argc, char** argv) {
+  // A file past the size limit (ulimit -f) then fails its write with EFBIG, reported like a full disk,
+  // instead of the signal ending the process with the results unsaid (as PostgreSQL does).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"shadowbench: a test harness for real-time ray-traced shadows"};
   // The reference's code hash says which reference cache entries this build can use (reference.h).
   app.set_version_flag("--version", std::string("shadowbench ") + SHADOWBENCH_VERSION + "\nreference code " +
@@ -33,7 +38,18 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : sb::kExitBadInput;
   }
   for (const sb::cli::Command& c : commands) {
-    if (c.sub->parsed()) return c.run();
+    if (!c.sub->parsed()) continue;
+    // The commands handle their own errors; this is for a file they could not write (a full disk, a
+    // folder without write rights) and nothing else caught, which would end in std::terminate.
+    try {
+      return c.run();
+    } catch (const sb::InputError& e) {
+      std::cerr << "error: " << e.diagnostics().str() << "\n";
+      return sb::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return sb::kExitScenarioError;
+    }
   }
   return sb::kExitBadInput;
 }

@@ -127,7 +127,12 @@ int runMerge(const MergeOptions& o) {
   for (auto& [sc, dir] : all) results.push_back(std::move(sc));
   run.exitCode = exitCodeFor(results);
   const size_t merged = results.size();
-  ReportFilesSink(out, run, HtmlOptions{o.out, "shadowbench", ""}).writeFinished(run, std::move(results));
+  ReportFilesSink report(out, run, HtmlOptions{o.out, "shadowbench", ""});
+  report.writeFinished(run, std::move(results));
+  if (!report.writeError().empty()) {
+    std::cerr << "error: the merged report files could not be written: " << report.writeError() << "\n";
+    return kExitScenarioError;
+  }
   std::cout << "merged " << merged << " scenarios from " << shards.size() << " shards (" << joinDistinct(ids) << ") into "
             << (out / "report.html").string() << "\n";
   return run.exitCode;

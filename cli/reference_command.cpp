@@ -5,14 +5,17 @@
 
 #include "shadowbench/reference/reference_cache.h"
 #include "shadowbench/scene/suite_parser.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <fnmatch.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace sb::cli {
 
@@ -62,9 +65,16 @@ class ProgressLine {
   Clock::time_point mLast = mStart;
 };
 
+// Through writeFileAtomically, like every file a run leaves: a full disk mid-copy leaves the old copy
+// or none, never half a frame that a later reader would take for whole, and the error says why
+// (std::filesystem::copy_file reports a short copy as "Input/output error").
 void copyInto(const fs::path& dir, const fs::path& file) {
   if (file.empty()) return;
-  fs::copy_file(file, dir / file.filename(), fs::copy_options::overwrite_existing);
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
+  writeFileAtomically(dir / file.filename(), bytes.str());
 }
 
 void printEntry(const Scenario& s, const reference::CacheEntry& entry) {

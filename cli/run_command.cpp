@@ -67,10 +67,18 @@ class ConsoleAndReport : public ResultSink {
       if (c.verdict != ControlVerdict::FailsAsExpected) std::cout << "      control " << c.name << " " << toString(c.verdict) << (c.error.empty() ? "" : ": " + c.error) << "\n";
     std::cout.flush();
     mReport.scenarioDone(r);
+    // Said when it happens, once per new error: the run goes on, and the next scenario's write tries again.
+    const std::string& error = mReport.writeError();
+    if (!error.empty() && error != mReported) {
+      std::cerr << "error: the report files could not be written: " << error
+                << " (they hold the results of the last write that succeeded; each later scenario tries again)\n";
+    }
+    mReported = error;
   }
 
  private:
   ReportFilesSink& mReport;
+  std::string mReported;
 };
 
 // A scenario's blessed baseline: --baseline, else baselines/ beside its suite.
@@ -183,8 +191,16 @@ int runRun(const RunCommandOptions& o) {
     std::cerr << "error: --store: " << e.what() << "\n";
     return kExitStoreError;
   }
-  std::cout << "report: " << (out / "report.html").string() << " (also report.json, junit.xml, benchmark.json in " << out.string() << ")\n";
-  return storeSink ? storeOutcome(*storeSink, *resultStore, ro.run, summary.exitCode) : summary.exitCode;
+  const bool reportWhole = report.writeError().empty();
+  if (reportWhole) {
+    std::cout << "report: " << (out / "report.html").string() << " (also report.json, junit.xml, benchmark.json in " << out.string() << ")\n";
+  } else {
+    std::cerr << "error: the report files in " << out.string() << " lack results: " << report.writeError()
+              << "; they hold those of the last write that succeeded\n";
+  }
+  const int code = storeSink ? storeOutcome(*storeSink, *resultStore, ro.run, summary.exitCode) : summary.exitCode;
+  // As with the store, a failed gate stays the headline; otherwise the incomplete record is.
+  return reportWhole || code == kExitGateFailed ? code : kExitScenarioError;
 }
 
 }  // namespace

@@ -40,6 +40,11 @@ add_test(NAME e2e.run_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${sb}
 set_tests_properties(e2e.run_smoke PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
 add_test(NAME e2e.reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference-e2e)
 set_tests_properties(e2e.reference PROPERTIES LABELS e2e TIMEOUT 300)
+# `reference` on a full disk (ulimit -f): the cache and the --out copies (docs/reliability.md).
+add_test(NAME e2e.write_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_faults_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write-faults)
+set_tests_properties(e2e.write_faults PROPERTIES LABELS e2e TIMEOUT 300)
+add_test(NAME e2e.run_write_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_write_faults_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-write-faults)
+set_tests_properties(e2e.run_write_faults PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME e2e.device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)
 set_tests_properties(e2e.device_check PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
 add_test(NAME e2e.store_sqlite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-sqlite sqlite)
