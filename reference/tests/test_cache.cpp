@@ -163,6 +163,22 @@ TEST_F(Cache, ABrokenManifestIsRenderedAgain) {
   });
 }
 
+// A manifest that parses but is not the truth: a file's hash that its bytes do not have, or another
+// entry's manifest copied in. Neither is trusted.
+TEST_F(Cache, AManifestThatParsesButLiesIsRenderedAgain) {
+  expectRerenderedAfter(scenario(), cache(), [](const CacheEntry& e) {
+    auto manifest = nlohmann::json::parse(readFileBytes(e.dir / "manifest.json"));
+    manifest["frames"][0]["exr"]["hash"] = std::string(64, '0');
+    std::ofstream(e.dir / "manifest.json", std::ios::trunc) << manifest.dump(2);
+  });
+  Scenario other = scenario();
+  other.width = 17;
+  const CacheEntry donor = cache().get(other);
+  expectRerenderedAfter(scenario(), cache(), [&](const CacheEntry& e) {
+    fs::copy_file(donor.dir / "manifest.json", e.dir / "manifest.json", fs::copy_options::overwrite_existing);
+  });
+}
+
 // The names in a folder, sorted; temporaries and hidden names included.
 std::vector<std::string> namesIn(const fs::path& dir) {
   std::vector<std::string> out;
