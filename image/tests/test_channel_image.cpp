@@ -120,6 +120,8 @@ TEST(ChannelImage, APngWriteThatRunsOutOfSpaceFailsAndKeepsTheOldFile) {
   auto in = OIIO::ImageInput::open(f.string());
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().width, 3);
+  in.reset();
+  fs::remove_all(dir);
 }
 
 TEST(ChannelImage, AnExrWriteThatRunsOutOfSpaceFailsAndKeepsTheOldFile) {
@@ -140,6 +142,7 @@ TEST(ChannelImage, AnExrWriteThatRunsOutOfSpaceFailsAndKeepsTheOldFile) {
   }
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{"frame.exr"});
   EXPECT_EQ(readExr(f).width, 5u);
+  fs::remove_all(dir);
 }
 
 }  // namespace

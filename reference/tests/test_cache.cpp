@@ -218,9 +218,11 @@ TEST_F(Cache, AFullDiskStoresNoEntryAndKeepsTheOthers) {
 }
 
 // Runs `check` as a user without the right to write the cache (nobody, when the test runs as root,
-// who may write anything), in a child process so that the test's own rights are untouched. `check`
-// returns what it found wrong, one line each; the child prints that where the test's output shows it.
-void withoutWriteRights(const std::function<std::string()>& check) {
+// who may write anything). As root that is a child process that re-runs the test up to here, so the
+// test's own rights are untouched; the child drops only its effective ids, to take them back and
+// remove its own copy of the test's folder (`cleanup`). `check` returns what it found wrong, one line
+// each; the child prints that where the test's output shows it.
+void withoutWriteRights(const std::function<std::string()>& check, const std::function<void()>& cleanup) {
   if (::geteuid() != 0) {
     EXPECT_EQ(check(), "");
     return;
@@ -228,8 +230,10 @@ void withoutWriteRights(const std::function<std::string()>& check) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
       {
-        if (::setgid(65534) != 0 || ::setuid(65534) != 0) std::_Exit(3);
+        if (::setegid(65534) != 0 || ::seteuid(65534) != 0) std::_Exit(3);
         const std::string problems = check();
+        if (::seteuid(0) != 0 || ::setegid(0) != 0) std::_Exit(4);
+        cleanup();
         std::fprintf(stderr, "%s", problems.c_str());
         std::_Exit(problems.empty() ? 0 : 1);
       },
@@ -271,6 +275,9 @@ TEST_F(Cache, AReadOnlyCacheServesItsEntriesAndSaysWhyItCannotStore) {
       }
     }
     return problems;
+  }, [&] {
+    setWritable(mRoot / "cache", true);
+    fs::remove_all(mRoot);
   });
   setWritable(mRoot / "cache", true);
   EXPECT_EQ(namesIn(mRoot / "cache" / "reference"), std::vector<std::string>{stored.key});
