@@ -11,6 +11,7 @@ set(SB_REFERENCE_SOURCES
   src/culling.cpp
   src/content_hash.cpp
   src/cache_key.cpp
+  src/cache_entry.cpp
   src/reference_cache.cpp
   src/occlusion_bench.cpp
 )

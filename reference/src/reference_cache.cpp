@@ -1,5 +1,6 @@
 #include "shadowbench/reference/reference_cache.h"
 
+#include "cache_entry.h"
 #include "content_hash.h"
 
 #include "shadowbench/reference/frame_image.h"
@@ -20,8 +21,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-constexpr const char* kManifest = "manifest.json";
-
 std::string frameStem(uint32_t frame) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05u", frame);
@@ -31,44 +30,6 @@ std::string frameStem(uint32_t frame) {
 Json fileRecord(const fs::path& file) {
   const std::string bytes = readFileBytes(file);
   return {{"name", file.filename().string()}, {"size", bytes.size()}, {"hash", hashBytes(bytes)}};
-}
-
-// Whether the file the record names is there, with its size and hash.
-bool matches(const fs::path& dir, const Json& record) {
-  const fs::path file = dir / record.at("name").get<std::string>();
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (ec || size != record.at("size").get<uintmax_t>()) return false;
-  return hashBytes(readFileBytes(file)) == record.at("hash").get<std::string>();
-}
-
-// The entry the manifest describes, or nullopt when any file fails its record or the manifest is
-// not the one this scenario needs.
-std::optional<CacheEntry> readEntry(const fs::path& dir, const std::string& key, const std::vector<uint32_t>& frames) {
-  std::ifstream in(dir / kManifest);
-  if (!in) return std::nullopt;
-  try {
-    const Json manifest = Json::parse(in);
-    if (manifest.at("key").get<std::string>() != key) return std::nullopt;
-    CacheEntry entry{key, dir, {}, true};
-    for (const Json& f : manifest.at("frames")) {
-      FrameFiles files{f.at("frame").get<uint32_t>(), dir / f.at("exr").at("name").get<std::string>(), {},
-                       f.at("mean_std_error").get<std::vector<float>>(), f.at("max_std_error").get<std::vector<float>>()};
-      if (!matches(dir, f.at("exr"))) return std::nullopt;
-      if (f.contains("png")) {
-        if (!matches(dir, f.at("png"))) return std::nullopt;
-        files.png = dir / f.at("png").at("name").get<std::string>();
-      }
-      entry.frames.push_back(std::move(files));
-    }
-    if (entry.frames.size() != frames.size()) return std::nullopt;
-    for (size_t i = 0; i < frames.size(); ++i) {
-      if (entry.frames[i].frame != frames[i]) return std::nullopt;
-    }
-    return entry;
-  } catch (const std::exception&) {
-    return std::nullopt;  // unreadable, truncated or malformed manifest
-  }
 }
 
 void writeText(const fs::path& file, const std::string& text) {
@@ -99,22 +60,13 @@ fs::path ReferenceCache::defaultDirectory() {
 
 namespace {
 
-// The valid entry in `dir`, or nullopt; a damaged one is removed, never used, rendered again.
-std::optional<CacheEntry> validEntry(const fs::path& dir, const std::string& key, const std::vector<uint32_t>& frames) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return std::nullopt;
-  std::optional<CacheEntry> entry = readEntry(dir, key, frames);
-  if (!entry) fs::remove_all(dir, ec);
-  return entry;
-}
-
 using RenderFrameFn = std::function<ReferenceFrame(uint32_t frame, const ProgressFn& progress)>;
 
 // The entry of `key` from the cache, or rendered frame by frame and stored.
 CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const std::string& scenarioName,
                         const std::vector<uint32_t>& frames, const ProgressFn& progress, const RenderFrameFn& renderFrame) {
   const fs::path parent = cacheDir / "reference";
-  if (std::optional<CacheEntry> hit = validEntry(parent / key, key, frames)) return *hit;
+  if (std::optional<CacheEntry> hit = validCacheEntry(parent / key, key, frames)) return *hit;
   fs::create_directories(parent);
   const fs::path tmp = temporaryDir(parent, key);
   fs::create_directories(tmp);
@@ -149,7 +101,7 @@ CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const 
     fs::remove_all(tmp, ec);
     throw;
   }
-  std::optional<CacheEntry> stored = readEntry(parent / key, key, frames);
+  std::optional<CacheEntry> stored = readCacheEntry(parent / key, key, frames);
   if (!stored) throw std::runtime_error((parent / key).string() + ": the reference just stored does not read back");
   stored->fromCache = false;
   return *stored;
@@ -159,7 +111,7 @@ CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const 
 
 std::optional<CacheEntry> ReferenceCache::find(const Scenario& scenario) const {
   const std::string key = referenceKey(scenario);
-  return validEntry(mDir / "reference" / key, key, referenceFrames(scenario));
+  return validCacheEntry(mDir / "reference" / key, key, referenceFrames(scenario));
 }
 
 CacheEntry ReferenceCache::get(const Scenario& scenario, const RenderOptions& options, const ProgressFn& progress) const {
