@@ -71,7 +71,8 @@ bool Reader::object(const Node& n, const std::vector<std::string_view>& allowed)
     return false;
   }
   for (const Layer& l : n.layers()) {
-    for (const auto& [key, v] : l.value->items()) {
+    for (const auto& item : l.value->items()) {
+      const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       std::string msg = "unknown key \"" + key + "\"";
       auto best = std::min_element(allowed.begin(), allowed.end(), [&](std::string_view a, std::string_view b) {

@@ -105,7 +105,8 @@ void parseParams(ParseContext& c, const Node& item, GeometrySpec& g) {
     c.r.error(params, "expected an object of generator parameters, got " + describe(params.value()));
     return;
   }
-  for (const auto& [key, v] : params.value().items()) {
+  for (const auto& item : params.value().items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     auto spec = std::find_if(info->params.begin(), info->params.end(), [&](const ParamSpec& p) { return p.name == key; });
     Node pn = params.child(key);
     if (spec == info->params.end()) {

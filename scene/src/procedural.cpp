@@ -125,7 +125,8 @@ void checkParams(const GeneratorInfo& info, const ProceduralParams& params) {
                                   " is outside its range or not an integer");
     }
   }
-  for (const auto& [key, value] : params) {
+  for (const auto& entry : params) {
+    const std::string& key = entry.first;  // not a structured binding: clang 14 cannot capture one
     auto known = std::any_of(info.params.begin(), info.params.end(), [&](const ParamSpec& p) { return p.name == key; });
     if (!known) throw std::invalid_argument(info.name + ": unknown parameter \"" + key + "\"");
   }
