@@ -9,4 +9,6 @@ add_library(shadowbench::image ALIAS shadowbench_image)
 target_include_directories(shadowbench_image PUBLIC include)
 target_link_libraries(shadowbench_image PUBLIC shadowbench::vocabulary PRIVATE OpenEXR::OpenEXR OpenImageIO::OpenImageIO)
 
-add_subdirectory(tests)
+if(NOT SHADOWBENCH_FUZZ)
+  add_subdirectory(tests)
+endif()

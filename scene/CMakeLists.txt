@@ -33,4 +33,6 @@ target_link_libraries(shadowbench_scene
   PUBLIC shadowbench::vocabulary glm::glm nlohmann_json::nlohmann_json
   PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO meshoptimizer::meshoptimizer)
 
-add_subdirectory(tests)
+if(NOT SHADOWBENCH_FUZZ)
+  add_subdirectory(tests)
+endif()

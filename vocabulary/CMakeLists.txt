@@ -12,4 +12,6 @@ add_library(shadowbench::vocabulary ALIAS shadowbench_vocabulary)
 target_include_directories(shadowbench_vocabulary PUBLIC include ${SHADOWBENCH_SOURCE_DIR}/shaders)
 target_link_libraries(shadowbench_vocabulary PUBLIC glm::glm nlohmann_json::nlohmann_json)
 
-add_subdirectory(tests)
+if(NOT SHADOWBENCH_FUZZ)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,82 @@
+// Every input a fuzzer found (tests/data/fuzz/<target>/), replayed through the function its target
+// calls (inputs.h), in the normal build: each must end in a clean refusal that names the file and,
+// where the file has fields, the field, or in the documented behaviour; never in a crash, another
+// exception, or a result that breaks the round trip. kExpected holds the refusal each one gives.
+#include "inputs.h"
+#include "scratch_dir.h"
+
+#include "shadowbench/vocabulary/diagnostics.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace sb::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kFound = FUZZ_FOUND;
+
+const std::map<std::string, std::function<void(std::string_view)>> kTargets = {
+    {"suite", fuzzSuite}, {"gltf", fuzzGltf}, {"exr", fuzzExr}, {"cache", fuzzCache}};
+
+// target/file -> the start of the first diagnostic it gives; "" where the input is accepted (or, for
+// the cache, treated as a damaged entry, which is not an error).
+const std::map<std::string, std::string> kExpected = {
+};
+
+std::string bytesOf(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// "" when the input is accepted, else the first diagnostic of the refusal.
+std::string outcome(const std::string& target, const fs::path& file) {
+  try {
+    kTargets.at(target)(bytesOf(file));
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.diagnostics().items()) {
+      EXPECT_FALSE(d.file.empty()) << d.str();
+      EXPECT_FALSE(d.message.empty()) << d.str();
+    }
+    // Readers that take a path (OpenEXR's) name the scratch file: the folder is the process's own.
+    std::string first = e.diagnostics().items().at(0).str();
+    const std::string scratch = scratchDir().string() + "/";
+    if (first.rfind(scratch, 0) == 0) first.erase(0, scratch.size());
+    return first;
+  }
+  return "";
+}
+
+TEST(FuzzInputs, EveryFoundInputEndsInItsCleanRefusal) {
+  size_t replayed = 0;
+  for (const auto& [target, run] : kTargets) {
+    if (!fs::is_directory(kFound / target)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(kFound / target)) {
+      const std::string name = target + "/" + e.path().filename().string();
+      SCOPED_TRACE(name);
+      const std::string got = outcome(target, e.path());
+      auto expected = kExpected.find(name);
+      if (expected == kExpected.end()) {
+        ADD_FAILURE() << "give " << name << " its expected refusal in kExpected; it gives \"" << got << "\"";
+      } else if (expected->second.empty()) {
+        EXPECT_EQ(got, "");
+      } else {
+        EXPECT_THAT(got, ::testing::StartsWith(expected->second));
+      }
+      ++replayed;
+    }
+  }
+  EXPECT_EQ(replayed, kExpected.size()) << "kExpected names an input that is not in tests/data/fuzz/";
+}
+
+}  // namespace
+}  // namespace sb::fuzz
