@@ -3,6 +3,7 @@
 #include "shadowbench/scene/suite_parser.h"
 
 #include "shadowbench/scene/suite_keys.h"
+#include "shadowbench/vocabulary/limits.h"
 #include "shadowbench/vocabulary/metric_catalogue.h"
 #include "suite_parse_internal.h"
 
@@ -18,8 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr uint32_t kMaxSide = 8192;
-constexpr uint64_t kMaxPixels = 7680ull * 4320ull;  // 8K UHD; larger frames do not fit a nightly run
 constexpr uint32_t kMaxFrames = 100000;
 
 constexpr EnumName<DepthMode> kDepthModes[] = {
@@ -79,16 +78,16 @@ void parseResolution(Reader& r, const Node& s, Scenario& sc) {
   for (size_t i = 0; i < 2; ++i) {
     Node e = n.element(i);
     const auto& v = e.value();
-    if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > kMaxSide) {
-      r.error(e, std::string(i == 0 ? "width" : "height") + ": expected an integer in [1, " + std::to_string(kMaxSide) +
+    if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > kMaxFrameSide) {
+      r.error(e, std::string(i == 0 ? "width" : "height") + ": expected an integer in [1, " + std::to_string(kMaxFrameSide) +
                      "], got " + describe(v));
       ok = false;
     } else {
       dims[i] = v.get<uint32_t>();
     }
   }
-  if (ok && static_cast<uint64_t>(dims[0]) * dims[1] > kMaxPixels) {
-    r.error(n, std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + " is more than " + std::to_string(kMaxPixels) +
+  if (ok && static_cast<uint64_t>(dims[0]) * dims[1] > kMaxFramePixels) {
+    r.error(n, std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + " is more than " + std::to_string(kMaxFramePixels) +
                    " pixels (7680x4320)");
     ok = false;
   }
