@@ -2,6 +2,7 @@
 add_library(shadowbench_image
   src/channel_image.cpp
   src/exr_io.cpp
+  src/exr_header_check.cpp
   src/png_io.cpp
   src/magma.cpp
 )

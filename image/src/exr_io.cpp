@@ -1,8 +1,11 @@
 // Multi-channel OpenEXR through the OpenEXR library itself (OpenImageIO would do, but this keeps the
 // channel names exactly as given).
 #include "shadowbench/image/channel_image.h"
+
+#include "exr_header_check.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 #include "shadowbench/vocabulary/files.h"
+#include "shadowbench/vocabulary/limits.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -40,11 +43,45 @@ void writeExr(const fs::path& file, const ChannelImage& image) {
   }
 }
 
+namespace {
+
+// A frame no larger than the suite format allows (vocabulary/limits.h), refused by its header's
+// fields before the pixels are allocated.
+void checkSize(const fs::path& file, const Imath::Box2i& dw, const Imf::ChannelList& channels) {
+  const int64_t width = int64_t(dw.max.x) - dw.min.x + 1, height = int64_t(dw.max.y) - dw.min.y + 1;
+  if (width < 1 || height < 1 || width > kMaxFrameSide || height > kMaxFrameSide ||
+      uint64_t(width) * uint64_t(height) > kMaxFramePixels) {
+    throw InputError(file.string(), "dataWindow",
+                     std::to_string(width) + "x" + std::to_string(height) + " is not a frame shadowbench reads (at most " +
+                         std::to_string(kMaxFrameSide) + " per side and " + std::to_string(kMaxFramePixels) + " pixels)");
+  }
+  size_t count = 0;
+  for (auto it = channels.begin(); it != channels.end(); ++it) ++count;
+  if (count > kMaxFrameChannels) {
+    throw InputError(file.string(), "channels",
+                     std::to_string(count) + " channels, more than the " + std::to_string(kMaxFrameChannels) + " a frame may have");
+  }
+}
+
+}  // namespace
+
 ChannelImage readExr(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file.string(), "", "no such file");
+  std::error_code ec;  // a name too long for the file system is no such file too, not an exception
+  if (!fs::is_regular_file(file, ec)) throw InputError(file.string(), "", "no such file");
+  checkExrHeader(file);
+  // OpenEXR's own limit on a side, checked as it reads the header, before it sizes its offset tables
+  // by the data window; checkSize below adds the limits on pixels and channels.
+  static const bool limited = [] {
+    Imf::Header::setMaxImageSize(static_cast<int>(kMaxFrameSide), static_cast<int>(kMaxFrameSide));
+    return true;
+  }();
+  (void)limited;
   try {
     Imf::InputFile in(file.c_str());
     const Imath::Box2i dw = in.header().dataWindow();
+    checkSize(file, dw, in.header().channels());
+    // Before anything is allocated: a header may claim far more pixels than the file holds.
+    if (!in.isComplete()) throw InputError(file.string(), "", "the OpenEXR file is incomplete (truncated?)");
     ChannelImage image(static_cast<uint32_t>(dw.max.x - dw.min.x + 1), static_cast<uint32_t>(dw.max.y - dw.min.y + 1));
     Imf::FrameBuffer fb;
     const size_t stride = sizeof(float) * image.width;
@@ -56,7 +93,6 @@ ChannelImage readExr(const fs::path& file) {
       fb.insert(it.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), stride));
     }
     in.setFrameBuffer(fb);
-    if (!in.isComplete()) throw InputError(file.string(), "", "the OpenEXR file is incomplete (truncated?)");
     in.readPixels(dw.min.y, dw.max.y);
     return image;
   } catch (const InputError&) {

@@ -41,7 +41,8 @@ std::vector<glm::vec3> vectorChannels(const ChannelImage& image, VectorChannel c
 void writeExr(const std::filesystem::path& file, const ChannelImage& image);
 
 // Reads every channel as float. Throws InputError (file, message) for a missing, truncated or
-// corrupt file.
+// corrupt file, and (file, header field, message) for one larger than any frame may be
+// (vocabulary/limits.h), before its pixels are allocated.
 ChannelImage readExr(const std::filesystem::path& file);
 
 // 8-bit previews. Values are linear in [0, 1] (clamped) and written with the sRGB transfer function,
