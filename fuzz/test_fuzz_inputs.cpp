@@ -33,6 +33,8 @@ const std::map<std::string, std::string> kExpected = {
     {"exr/attribute_size_past_end_1.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},
     {"exr/attribute_size_past_end_2.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},
     {"exr/attribute_size_past_end_3.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 149 left"},
+    {"gltf/accessor_count_wraps.gltf",  // count * components wrapped to 0, then written past the end
+     "input.gltf: accessors[1].count: 4611686018427387904 elements, more than the 16777216 an accessor may have"},
 };
 
 std::string bytesOf(const fs::path& file) {

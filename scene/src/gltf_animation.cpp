@@ -12,11 +12,18 @@
 
 namespace sb::gltf {
 
+bool within(size_t offset, size_t length, size_t size) { return offset <= size && length <= size - offset; }
+
 namespace {
 
 std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
 // ---- accessors ----
+
+// Every accessor's element count is at most this: an accessor without a bufferView (all zeros) has no
+// data to bound its count, and a few bytes of JSON could ask for terabytes. Sponza's largest accessor
+// has 43k elements; 2^24 float positions are 192 MiB.
+constexpr size_t kMaxAccessorElements = size_t(1) << 24;
 
 const uint8_t* viewSpan(const Source& src, int view, size_t offset, size_t stride, size_t count,
                         size_t elemSize, const std::string& path) {
@@ -26,10 +33,13 @@ const uint8_t* viewSpan(const Source& src, int view, size_t offset, size_t strid
   }
   const tinygltf::BufferView& bv = model.bufferViews[view];
   if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size() ||
-      bv.byteOffset + bv.byteLength > model.buffers[bv.buffer].data.size()) {
+      !within(bv.byteOffset, bv.byteLength, model.buffers[bv.buffer].data.size())) {
     throw InputError(src.displayName, at("bufferViews", view), "lies outside its buffer");
   }
-  if (count > 0 && offset + stride * (count - 1) + elemSize > bv.byteLength) {
+  // The last of `count` elements starts `stride * (count - 1)` bytes in and must be whole.
+  size_t last = 0, end = 0;
+  if (count > 0 && (__builtin_mul_overflow(stride, count - 1, &last) || __builtin_add_overflow(last, elemSize, &end) ||
+                    !within(offset, end, bv.byteLength))) {
     throw InputError(src.displayName, path, "reads past the end of bufferView " + std::to_string(view));
   }
   return model.buffers[bv.buffer].data.data() + bv.byteOffset + offset;
@@ -98,19 +108,30 @@ std::vector<T> readAccessor(const Source& src, int index, int components, const 
                      "unsupported component type " + std::to_string(a.componentType));
   }
   size_t elem = size_t(cs) * size_t(nc);
-  std::vector<T> out(a.count * size_t(nc), T(0));  // an accessor without a bufferView is all zeros
+  if (a.count > kMaxAccessorElements) {
+    throw InputError(src.displayName, where + ".count",
+                     std::to_string(a.count) + " elements, more than the " + std::to_string(kMaxAccessorElements) +
+                         " an accessor may have");
+  }
+  const uint8_t* p = nullptr;
+  size_t stride = elem;
   if (a.bufferView >= 0) {
-    size_t stride =
-        src.model.bufferViews.size() > size_t(a.bufferView) && src.model.bufferViews[a.bufferView].byteStride
-            ? src.model.bufferViews[a.bufferView].byteStride
-            : elem;
-    const uint8_t* p = viewSpan(src, a.bufferView, a.byteOffset, stride, a.count, elem, where);
+    if (src.model.bufferViews.size() > size_t(a.bufferView) && src.model.bufferViews[a.bufferView].byteStride)
+      stride = src.model.bufferViews[a.bufferView].byteStride;
+    p = viewSpan(src, a.bufferView, a.byteOffset, stride, a.count, elem, where);
+  }
+  std::vector<T> out(a.count * size_t(nc), T(0));  // an accessor without a bufferView is all zeros
+  if (p) {
     for (size_t i = 0; i < a.count; ++i) {
       for (int c = 0; c < nc; ++c)
         out[i * nc + c] = convert(p + i * stride + size_t(c) * cs, a.componentType, a.normalized);
     }
   }
   if (a.sparse.isSparse) {
+    if (a.sparse.count < 0 || static_cast<size_t>(a.sparse.count) > a.count) {
+      throw InputError(src.displayName, where + ".sparse.count",
+                       std::to_string(a.sparse.count) + " substitutions for " + std::to_string(a.count) + " elements");
+    }
     auto n = static_cast<size_t>(a.sparse.count);
     int indexType = a.sparse.indices.componentType;
     int is = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(indexType));

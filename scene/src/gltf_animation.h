@@ -26,6 +26,10 @@ struct Source {
   const std::string& displayName;
 };
 
+// Whether `length` bytes at `offset` lie within `size`, without the sum wrapping around: glTF offsets
+// and lengths are 64-bit values the file chooses.
+bool within(size_t offset, size_t length, size_t size);
+
 // Accessor `accessor` as `components` values per element, sparse substitution applied. Normalised
 // integers map to [0, 1] or [-1, 1]; other integers convert as they are (KHR_mesh_quantization).
 // `path` is the JSON path of the field that referenced the accessor, for errors.
