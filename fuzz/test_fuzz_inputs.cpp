@@ -35,6 +35,10 @@ const std::map<std::string, std::string> kExpected = {
     {"exr/attribute_size_past_end_3.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 149 left"},
     {"gltf/accessor_count_wraps.gltf",  // count * components wrapped to 0, then written past the end
      "input.gltf: accessors[1].count: 4611686018427387904 elements, more than the 16777216 an accessor may have"},
+    {"gltf/buffer_uri_too_long.gltf",  // std::filesystem threw ENAMETOOLONG through tinygltf
+     "input.gltf: buffers[0].uri: a data: URI must be base64"},
+    {"gltf/image_view_outside_buffer.glb",  // tinygltf passed bytes past its buffer's end (heap over-read)
+     "input.glb: bufferViews[2]: lies outside its buffer"},
 };
 
 std::string bytesOf(const fs::path& file) {

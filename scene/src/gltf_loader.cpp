@@ -122,14 +122,42 @@ struct ImageContext {
   std::map<int, std::vector<uint8_t>> embedded;
 };
 
+// tinygltf 2.7 hands an image in a bufferView to this callback without checking that the view lies
+// within its buffer: the bytes may run past the buffer's end (a heap over-read found by fuzzing,
+// docs/reliability.md). Those are left here and copied from the model once their view is checked
+// (copyImagesInViews); the bytes of a data: URI are tinygltf's own decoded copy.
 bool recordImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                  const unsigned char* bytes, int size, void* user) {
   auto* ctx = static_cast<ImageContext*>(user);
-  if (image->uri.empty() && bytes && size > 0) ctx->embedded[index].assign(bytes, bytes + size);
+  if (image->bufferView < 0 && image->uri.empty() && bytes && size > 0) ctx->embedded[index].assign(bytes, bytes + size);
   return true;
 }
 
-bool fileExists(const std::string& path, void*) { return fs::is_regular_file(path); }
+void copyImagesInViews(const tinygltf::Model& model, const std::string& displayName, ImageContext& images) {
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    const int view = model.images[i].bufferView;
+    if (view < 0) continue;
+    if (static_cast<size_t>(view) >= model.bufferViews.size()) {
+      throw InputError(displayName, at("images", i) + ".bufferView", "bufferView " + std::to_string(view) + " does not exist");
+    }
+    const tinygltf::BufferView& bv = model.bufferViews[view];
+    if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size() ||
+        !gltf::within(bv.byteOffset, bv.byteLength, model.buffers[bv.buffer].data.size())) {
+      throw InputError(displayName, at("bufferViews", size_t(view)), "lies outside its buffer");
+    }
+    const auto begin = model.buffers[bv.buffer].data.begin() + static_cast<ptrdiff_t>(bv.byteOffset);
+    images.embedded[static_cast<int>(i)].assign(begin, begin + static_cast<ptrdiff_t>(bv.byteLength));
+  }
+}
+
+// Never throws: a path the file names may be too long for the file system, or unreadable, and that is
+// "not found", not an exception thrown through tinygltf.
+bool isFile(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+bool fileExists(const std::string& path, void*) { return isFile(path); }
 std::string expandPath(const std::string& path, void*) { return path; }  // tinygltf's would run wordexp
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
@@ -168,7 +196,7 @@ Texture loadImage(const Source& src, const fs::path& dir, int index, const Image
       fs::path relative = fs::path(decodeUri(image.uri)).lexically_normal();
       fs::path file = dir / relative;
       path += ".uri";
-      if (!fs::is_regular_file(file)) {
+      if (!isFile(file)) {
         throw InputError(src.displayName, path,
                          "image file \"" + relative.generic_string() + "\" not found (looked for " + file.string() + ")");
       }
@@ -406,11 +434,16 @@ ImageContext externalFiles(const nlohmann::json& json, const fs::path& dir, cons
     for (size_t i = 0; i < list.size(); ++i) {
       if (!list[i].is_object() || !list[i].contains("uri") || !list[i]["uri"].is_string()) continue;
       std::string uri = list[i]["uri"].get<std::string>();
+      // tinygltf decodes base64 data: URIs of a few media types and takes any other for a file name.
+      if (isDataUri(uri) && !tinygltf::IsDataURI(uri) && std::string(key) == "buffers") {
+        throw InputError(displayName, at("buffers", i) + ".uri",
+                         "a data: URI must be base64 of application/octet-stream or application/gltf-buffer");
+      }
       if (isDataUri(uri)) continue;
       fs::path target = (dir / decodeUri(uri)).lexically_normal();
       if (std::string(key) == "images") {
         images.imageFiles.insert(target.string());
-      } else if (!fs::is_regular_file(target)) {
+      } else if (!isFile(target)) {
         throw InputError(
             displayName, at("buffers", i) + ".uri",
             "buffer file \"" + decodeUri(uri) + "\" not found (looked for " + target.string() + ")");
@@ -584,6 +617,7 @@ ScenePart loadGltf(const fs::path& file, const std::string& displayName, const G
   refuseUnsupportedExtensions(json, displayName);
   ImageContext images = externalFiles(json, dir, displayName);
   tinygltf::Model model = parseModel(bytes, dir, displayName, images);
+  copyImagesInViews(model, displayName, images);
   Source src{model, displayName};
   // Resolved before the materials and meshes are read, so a clip that is not there is the error reported.
   int clip = options.animation.empty() ? -1 : resolveClip(src, options.animation);
