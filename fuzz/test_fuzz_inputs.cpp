@@ -39,6 +39,8 @@ const std::map<std::string, std::string> kExpected = {
      "input.gltf: buffers[0].uri: a data: URI must be base64"},
     {"gltf/image_view_outside_buffer.glb",  // tinygltf passed bytes past its buffer's end (heap over-read)
      "input.glb: bufferViews[2]: lies outside its buffer"},
+    {"gltf/truncated_embedded_png.glb",  // OpenImageIO leaked its error message
+     "input.glb: images[0]: cannot decode the image: cannot read the image: the PNG is truncated"},
 };
 
 std::string bytesOf(const fs::path& file) {

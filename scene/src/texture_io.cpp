@@ -1,13 +1,42 @@
 #include "shadowbench/scene/texture_io.h"
 
 #include "shadowbench/vocabulary/diagnostics.h"
+#include "shadowbench/vocabulary/limits.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstring>
+#include <fstream>
+#include <functional>
+
 namespace sb {
 
 namespace {
+
+// Reads `n` bytes at `offset` of an image; false past its end.
+using ReadAt = std::function<bool(uint64_t offset, uint8_t* out, size_t n)>;
+
+// Whether a PNG's chunks run whole, each within the image's `size` bytes, up to IEND. OpenImageIO
+// 2.4's PNG reader leaks its error message when libpng runs out of data (png_error's longjmp skips
+// the string's destructor; docs/reliability.md), so a truncated PNG is refused before it is opened.
+// Anything that is not a PNG is left to OpenImageIO to judge.
+bool truncatedPng(uint64_t size, const ReadAt& read) {
+  static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  uint8_t head[8];
+  if (!read(0, head, 8) || std::memcmp(head, kSignature, 8) != 0) return false;
+  for (uint64_t at = 8;;) {
+    if (!read(at, head, 8)) return true;
+    const uint64_t length = uint64_t(head[0]) << 24 | uint64_t(head[1]) << 16 | uint64_t(head[2]) << 8 | head[3];
+    at += 8 + length + 4;  // length, type, data, CRC
+    if (at > size) return true;
+    if (std::memcmp(head + 4, "IEND", 4) == 0) return false;
+  }
+}
+
+void refuseTruncatedPng(uint64_t size, const ReadAt& read, const std::string& name) {
+  if (truncatedPng(size, read)) throw InputError(name, "", "cannot read the image: the PNG is truncated");
+}
 
 OIIO::ImageSpec readConfig() {
   OIIO::ImageSpec config;
@@ -21,6 +50,13 @@ Texture readAll(OIIO::ImageInput* in, const std::string& name) {
   const OIIO::ImageSpec& spec = in->spec();
   int channels = std::min(spec.nchannels, 4);
   if (spec.width <= 0 || spec.height <= 0 || channels < 1) throw InputError(name, "", "the image has no pixels");
+  // Before the pixels are allocated: a few bytes of header can claim gigabytes.
+  if (uint64_t(spec.width) > kMaxTextureSide || uint64_t(spec.height) > kMaxTextureSide ||
+      uint64_t(spec.width) * uint64_t(spec.height) > kMaxTexturePixels) {
+    throw InputError(name, "", std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                   " is larger than a texture may be (" + std::to_string(kMaxTextureSide) +
+                                   " per side, " + std::to_string(kMaxTexturePixels) + " pixels)");
+  }
   std::vector<uint8_t> src(static_cast<size_t>(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, src.data())) {
     throw InputError(name, "", "cannot decode the image: " + in->geterror());
@@ -45,12 +81,25 @@ Texture readAll(OIIO::ImageInput* in, const std::string& name) {
 }  // namespace
 
 Texture loadTexture(const std::filesystem::path& file, const std::string& name) {
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(file, ec);
+  std::ifstream bytes(file, std::ios::binary);
+  if (!ec && bytes) {
+    refuseTruncatedPng(size, [&](uint64_t offset, uint8_t* out, size_t n) {
+      return offset + n <= size && bytes.seekg(std::streamoff(offset)) && bytes.read(reinterpret_cast<char*>(out), std::streamsize(n));
+    }, name);
+  }
   OIIO::ImageSpec config = readConfig();
   auto in = OIIO::ImageInput::open(file.string(), &config);
   return readAll(in.get(), name);
 }
 
 Texture decodeTexture(const std::vector<uint8_t>& bytes, const std::string& extension, const std::string& name) {
+  refuseTruncatedPng(bytes.size(), [&](uint64_t offset, uint8_t* out, size_t n) {
+    if (offset + n > bytes.size()) return false;
+    std::memcpy(out, bytes.data() + offset, n);
+    return true;
+  }, name);
   OIIO::ImageSpec config = readConfig();
   OIIO::Filesystem::IOMemReader memory(const_cast<uint8_t*>(bytes.data()), bytes.size());
   // OpenImageIO 2.4's open() takes the proxy from the config once a config is given.
