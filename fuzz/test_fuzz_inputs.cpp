@@ -29,6 +29,10 @@ const std::map<std::string, std::function<void(std::string_view)>> kTargets = {
 // target/file -> the start of the first diagnostic it gives; "" where the input is accepted (or, for
 // the cache, treated as a damaged entry, which is not an error).
 const std::map<std::string, std::string> kExpected = {
+    // A reference cache entry whose manifest is damaged is removed and rendered again, never an error.
+    {"cache/frame_not_a_count.bin", ""},   // "frame": 1e20, cast to uint32_t (undefined behaviour)
+    {"cache/size_not_a_count.bin", ""},    // "size": -1.5, cast to uintmax_t (undefined behaviour)
+    {"cache/name_outside_entry.bin", ""},  // "../fuzz/frame_00000.exr": a file of another entry
     // Hangs: OpenEXR allocated (and zeroed) the 1.9 GB the attribute claims before finding the file short.
     {"exr/attribute_size_past_end_1.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},
     {"exr/attribute_size_past_end_2.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},

@@ -14,7 +14,7 @@ namespace sb::reference {
 inline constexpr const char* kManifest = "manifest.json";
 
 // The entry in `dir`, or nullopt when the manifest is unreadable or malformed, is not the one `key`
-// and `frames` need, or any file it names fails its record.
+// and `frames` need, or any file it names fails its record or is not a bare file name in `dir`.
 std::optional<CacheEntry> readCacheEntry(const std::filesystem::path& dir, const std::string& key,
                                          const std::vector<uint32_t>& frames);
 
