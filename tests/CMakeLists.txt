@@ -19,6 +19,10 @@ e2e(validate_reports_every_error 2 "bad_suite.json: 3 errors" ${sb} validate ${d
 e2e(validate_names_field 2 "bad_suite.json: scenarios\\[0\\]\\.lights\\[0\\]\\.type: expected one of"
     ${sb} validate ${data}/bad_suite.json)
 e2e(validate_good_and_bad_exits_2 2 "suites/smoke.json: ok" ${sb} validate suites/smoke.json ${data}/bad_suite.json)
+# validate loads the assets as run does: a glTF accessor past its buffer view's end is refused here, not in run.
+e2e(validate_loads_gltf_accessors 2
+    "error: .*accessor_past_view.json: scenarios\\[0\\]\\.geometry\\[0\\]\\.gltf: assets/accessor_past_view.gltf: accessors\\[0\\]: reads past the end of bufferView 0"
+    ${sb} validate ${data}/suites/accessor_past_view.json)
 e2e(usage_error_exits_2 2 "files is required" ${sb} validate)
 e2e(unknown_command_exits_2 2 "A subcommand is required" ${sb} frobnicate)
 e2e(version 0 "shadowbench [0-9]+\\.[0-9]+" ${sb} --version)
