@@ -488,6 +488,20 @@ void expectRoundTrip(const fs::path& file) {
   }
 }
 
+// docs/suite-format.md: a UTF-8 byte-order mark is skipped at the start of a file, and is a syntax
+// error between tokens anywhere else; UTF-16 is not read.
+TEST(SuiteParser, Utf8ByteOrderMarkOnlyAtTheStart) {
+  const std::string suite = suiteWith(baseScenario()).dump();
+  Diagnostics atStart = parseText("\xEF\xBB\xBF" + suite);
+  EXPECT_TRUE(atStart.empty()) << atStart.str();
+  Diagnostics inside = parseText("{\xEF\xBB\xBF" + suite.substr(1));
+  ASSERT_EQ(inside.items().size(), 1u);
+  EXPECT_THAT(inside.items()[0].str(), HasSubstr("case.json: line 1, column 2: not valid JSON"));
+  Diagnostics utf16 = parseText(std::string("\xFF\xFE{\0}\0", 6));
+  ASSERT_EQ(utf16.items().size(), 1u);
+  EXPECT_THAT(utf16.items()[0].str(), HasSubstr("case.json: line 1, column 1: not valid JSON"));
+}
+
 TEST(SuiteParser, RoundTripRichFixture) { expectRoundTrip(kSuitesDir / "rich.json"); }
 TEST(SuiteParser, RoundTripSmokeSuite) { expectRoundTrip(fs::path(SHADOWBENCH_SOURCE_DIR) / "suites/smoke.json"); }
 TEST(SuiteParser, RoundTripNightlySuite) { expectRoundTrip(fs::path(SHADOWBENCH_SOURCE_DIR) / "suites/nightly.json"); }
