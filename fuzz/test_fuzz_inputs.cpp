@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace sb::fuzz {
 namespace {
@@ -26,8 +27,8 @@ const fs::path kFound = FUZZ_FOUND;
 const std::map<std::string, std::function<void(std::string_view)>> kTargets = {
     {"suite", fuzzSuite}, {"gltf", fuzzGltf}, {"exr", fuzzExr}, {"cache", fuzzCache}};
 
-// target/file -> the start of the first diagnostic it gives; "" where the input is accepted (or, for
-// the cache, treated as a damaged entry, which is not an error).
+// target/file -> the start of one of the diagnostics it gives (the one the crash was in); "" where the
+// input is accepted (or, for the cache, treated as a damaged entry, which is not an error).
 const std::map<std::string, std::string> kExpected = {
     // A reference cache entry whose manifest is damaged is removed and rendered again, never an error.
     {"cache/frame_not_a_count.bin", ""},   // "frame": 1e20, cast to uint32_t (undefined behaviour)
@@ -37,6 +38,11 @@ const std::map<std::string, std::string> kExpected = {
     {"exr/attribute_size_past_end_1.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},
     {"exr/attribute_size_past_end_2.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 93 left"},
     {"exr/attribute_size_past_end_3.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 149 left"},
+    // Errors about a key the file does not hold read the path of a node with no layers (undefined).
+    {"suite/path_key_without_t.json", "input.json: scenarios[0].camera.path[1].t: path times must increase"},
+    {"suite/clip_name_missing.json", "input.json: scenarios[4].geometry[0].animation.clip.name: \"assets/Fox/glTF/Fox.gltf\" has no animation \"\""},
+    // std::stoul threw std::out_of_range out of the parser.
+    {"suite/clip_index_too_long.json", "input.json: scenarios[0].geometry[0].animation.clip.name: \"assets/Fox/glTF/Fox.gltf\" has no animation \"99999999999999999999999\""},
     {"gltf/accessor_count_wraps.gltf",  // count * components wrapped to 0, then written past the end
      "input.gltf: accessors[1].count: 4611686018427387904 elements, more than the 16777216 an accessor may have"},
     {"gltf/buffer_uri_too_long.gltf",  // std::filesystem threw ENAMETOOLONG through tinygltf
@@ -54,22 +60,23 @@ std::string bytesOf(const fs::path& file) {
   return s.str();
 }
 
-// "" when the input is accepted, else the first diagnostic of the refusal.
-std::string outcome(const std::string& target, const fs::path& file) {
+// Every diagnostic of the refusal, one a line; none when the input is accepted.
+std::vector<std::string> outcome(const std::string& target, const fs::path& file) {
+  std::vector<std::string> out;
   try {
     kTargets.at(target)(bytesOf(file));
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.diagnostics().items()) {
       EXPECT_FALSE(d.file.empty()) << d.str();
       EXPECT_FALSE(d.message.empty()) << d.str();
+      // Readers that take a path (OpenEXR's) name the scratch file: the folder is the process's own.
+      std::string line = d.str();
+      const std::string scratch = scratchDir().string() + "/";
+      if (line.rfind(scratch, 0) == 0) line.erase(0, scratch.size());
+      out.push_back(line);
     }
-    // Readers that take a path (OpenEXR's) name the scratch file: the folder is the process's own.
-    std::string first = e.diagnostics().items().at(0).str();
-    const std::string scratch = scratchDir().string() + "/";
-    if (first.rfind(scratch, 0) == 0) first.erase(0, scratch.size());
-    return first;
   }
-  return "";
+  return out;
 }
 
 TEST(FuzzInputs, EveryFoundInputEndsInItsCleanRefusal) {
@@ -79,14 +86,15 @@ TEST(FuzzInputs, EveryFoundInputEndsInItsCleanRefusal) {
     for (const fs::directory_entry& e : fs::directory_iterator(kFound / target)) {
       const std::string name = target + "/" + e.path().filename().string();
       SCOPED_TRACE(name);
-      const std::string got = outcome(target, e.path());
+      const std::vector<std::string> got = outcome(target, e.path());
       auto expected = kExpected.find(name);
       if (expected == kExpected.end()) {
-        ADD_FAILURE() << "give " << name << " its expected refusal in kExpected; it gives \"" << got << "\"";
+        ADD_FAILURE() << "give " << name << " its expected refusal in kExpected; it gives\n"
+                      << ::testing::PrintToString(got);
       } else if (expected->second.empty()) {
-        EXPECT_EQ(got, "");
+        EXPECT_THAT(got, ::testing::IsEmpty());
       } else {
-        EXPECT_THAT(got, ::testing::StartsWith(expected->second));
+        EXPECT_THAT(got, ::testing::Contains(::testing::StartsWith(expected->second)));
       }
       ++replayed;
     }

@@ -23,11 +23,12 @@ Node Node::child(std::string_view key) const {
     }
     out.push_back({&*it, childPath(l.path, key)});
   }
+  if (out.empty()) return absent(childPath(path(), key));
   return Node(std::move(out));
 }
 
 Node Node::element(size_t index) const {
-  if (missing() || !value().is_array() || index >= value().size()) return {};
+  if (missing() || !value().is_array() || index >= value().size()) return absent(path() + "[" + std::to_string(index) + "]");
   return Node::single(value()[index], path() + "[" + std::to_string(index) + "]");
 }
 

@@ -32,10 +32,17 @@ class Node {
   Node() = default;
   explicit Node(std::vector<Layer> layers) : mLayers(std::move(layers)) {}
   static Node single(const Json& v, std::string path) { return Node({{&v, std::move(path)}}); }
+  // A key no layer holds, known by the path it would have, so an error about it (a rule between
+  // fields whose default broke it) still names a field.
+  static Node absent(std::string path) {
+    Node n;
+    n.mAbsentPath = std::move(path);
+    return n;
+  }
 
   bool missing() const { return mLayers.empty(); }
   const Json& value() const { return *mLayers.front().value; }
-  const std::string& path() const { return mLayers.front().path; }
+  const std::string& path() const { return mLayers.empty() ? mAbsentPath : mLayers.front().path; }
   bool isObject() const { return !missing() && value().is_object(); }
   const std::vector<Layer>& layers() const { return mLayers; }
 
@@ -45,6 +52,7 @@ class Node {
 
  private:
   std::vector<Layer> mLayers;
+  std::string mAbsentPath;  // where a missing node would be
 };
 
 std::string childPath(const std::string& parent, std::string_view key);

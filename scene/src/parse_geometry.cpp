@@ -192,7 +192,10 @@ void checkGltf(ParseContext& c, const Node& item, GeometrySpec& g) {
       std::vector<std::string> names = gltfAnimationNames(g.gltfResolved, g.gltf);
       const std::string& want = g.animation.gltf->clip;
       bool found = std::find(names.begin(), names.end(), want) != names.end();
-      bool isIndex = !want.empty() && std::all_of(want.begin(), want.end(), ::isdigit) && std::stoul(want) < names.size();
+      // At most 9 digits, as loadGltf reads an index: std::stoul throws past 2^64.
+      bool isIndex = !want.empty() && want.size() < 10 &&
+                     std::all_of(want.begin(), want.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) &&
+                     std::stoul(want) < names.size();
       if (!found && !isIndex) {
         std::string list;
         for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
