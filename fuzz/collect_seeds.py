@@ -21,7 +21,7 @@ import sys
 MAX_SEED = 512 * 1024
 
 SUITE_SEEDS = ["suites/*.json", "tests/data/*.json", "tests/data/suites/*.json", "scene/tests/data/suites/*.json"]
-GLTF_SEEDS = ["suites/assets/**/*.gltf", "scene/tests/data/**/*.gltf"]
+GLTF_SEEDS = ["suites/assets/**/*.gltf", "scene/tests/data/**/*.gltf", "tests/data/suites/**/*.gltf"]
 SMALL_PNG = "scene/tests/data/suites/assets/alpha4.png"
 
 
