@@ -40,6 +40,7 @@ const std::map<std::string, std::string> kExpected = {
     {"exr/attribute_size_past_end_3.exr", "input.exr: header: attribute \"\\x01\\x01\" claims 1885692928 bytes, more than the 149 left"},
     // Errors about a key the file does not hold read the path of a node with no layers (undefined).
     {"suite/path_key_without_t.json", "input.json: scenarios[0].camera.path[1].t: path times must increase"},
+    {"suite/rigid_key_without_t.json", "input.json: scenarios[0].geometry[2].animation.rigid[1].t: keyframe times must increase"},
     {"suite/clip_name_missing.json", "input.json: scenarios[4].geometry[0].animation.clip.name: \"assets/Fox/glTF/Fox.gltf\" has no animation \"\""},
     // std::stoul threw std::out_of_range out of the parser.
     {"suite/clip_index_too_long.json", "input.json: scenarios[0].geometry[0].animation.clip.name: \"assets/Fox/glTF/Fox.gltf\" has no animation \"99999999999999999999999\""},
