@@ -2,6 +2,7 @@
 add_library(shadowbench_image
   src/channel_image.cpp
   src/exr_io.cpp
+  src/exr_header_check.cpp
   src/png_io.cpp
   src/magma.cpp
 )
@@ -9,4 +10,6 @@ add_library(shadowbench::image ALIAS shadowbench_image)
 target_include_directories(shadowbench_image PUBLIC include)
 target_link_libraries(shadowbench_image PUBLIC shadowbench::vocabulary PRIVATE OpenEXR::OpenEXR OpenImageIO::OpenImageIO)
 
-add_subdirectory(tests)
+if(NOT SHADOWBENCH_FUZZ)
+  add_subdirectory(tests)
+endif()

@@ -1,5 +1,6 @@
 #include "shadowbench/reference/reference_cache.h"
 
+#include "cache_entry.h"
 #include "content_hash.h"
 
 #include "shadowbench/reference/frame_image.h"
@@ -26,8 +27,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-constexpr const char* kManifest = "manifest.json";
-
 std::string frameStem(uint32_t frame) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05u", frame);
@@ -37,44 +36,6 @@ std::string frameStem(uint32_t frame) {
 Json fileRecord(const fs::path& file) {
   const std::string bytes = readFileBytes(file);
   return {{"name", file.filename().string()}, {"size", bytes.size()}, {"hash", hashBytes(bytes)}};
-}
-
-// Whether the file the record names is there, with its size and hash.
-bool matches(const fs::path& dir, const Json& record) {
-  const fs::path file = dir / record.at("name").get<std::string>();
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (ec || size != record.at("size").get<uintmax_t>()) return false;
-  return hashBytes(readFileBytes(file)) == record.at("hash").get<std::string>();
-}
-
-// The entry the manifest describes, or nullopt when any file fails its record or the manifest is
-// not the one this scenario needs.
-std::optional<CacheEntry> readEntry(const fs::path& dir, const std::string& key, const std::vector<uint32_t>& frames) {
-  std::ifstream in(dir / kManifest);
-  if (!in) return std::nullopt;
-  try {
-    const Json manifest = Json::parse(in);
-    if (manifest.at("key").get<std::string>() != key) return std::nullopt;
-    CacheEntry entry{key, dir, {}, true};
-    for (const Json& f : manifest.at("frames")) {
-      FrameFiles files{f.at("frame").get<uint32_t>(), dir / f.at("exr").at("name").get<std::string>(), {},
-                       f.at("mean_std_error").get<std::vector<float>>(), f.at("max_std_error").get<std::vector<float>>()};
-      if (!matches(dir, f.at("exr"))) return std::nullopt;
-      if (f.contains("png")) {
-        if (!matches(dir, f.at("png"))) return std::nullopt;
-        files.png = dir / f.at("png").at("name").get<std::string>();
-      }
-      entry.frames.push_back(std::move(files));
-    }
-    if (entry.frames.size() != frames.size()) return std::nullopt;
-    for (size_t i = 0; i < frames.size(); ++i) {
-      if (entry.frames[i].frame != frames[i]) return std::nullopt;
-    }
-    return entry;
-  } catch (const std::exception&) {
-    return std::nullopt;  // unreadable, truncated or malformed manifest
-  }
 }
 
 std::string tmpPrefix(const std::string& key) { return ".tmp-" + key + "-"; }
@@ -159,7 +120,7 @@ std::optional<CacheEntry> validEntry(const fs::path& dir, const std::string& key
                                      const EntryLock& lock) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return std::nullopt;
-  std::optional<CacheEntry> entry = readEntry(dir, key, frames);
+  std::optional<CacheEntry> entry = readCacheEntry(dir, key, frames);
   if (!entry && lock.held()) fs::remove_all(dir, ec);
   return entry;
 }
@@ -223,7 +184,7 @@ CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const 
       // way: its entry serves when it is whole.
       std::error_code ignored;
       fs::remove_all(tmp, ignored);
-      if (std::optional<CacheEntry> other = readEntry(dir, key, frames)) return *other;
+      if (std::optional<CacheEntry> other = readCacheEntry(dir, key, frames)) return *other;
       throw std::runtime_error(cannotStore + ": cannot rename " + tmp.string() + " to " + dir.string() + ": " + ec.message());
     }
   } catch (...) {
@@ -231,7 +192,7 @@ CacheEntry findOrRender(const fs::path& cacheDir, const std::string& key, const 
     fs::remove_all(tmp, ec);
     throw;
   }
-  std::optional<CacheEntry> stored = readEntry(dir, key, frames);
+  std::optional<CacheEntry> stored = readCacheEntry(dir, key, frames);
   if (!stored) throw std::runtime_error(dir.string() + ": the reference just stored does not read back");
   stored->fromCache = false;
   return *stored;

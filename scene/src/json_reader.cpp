@@ -23,11 +23,12 @@ Node Node::child(std::string_view key) const {
     }
     out.push_back({&*it, childPath(l.path, key)});
   }
+  if (out.empty()) return absent(childPath(path(), key));
   return Node(std::move(out));
 }
 
 Node Node::element(size_t index) const {
-  if (missing() || !value().is_array() || index >= value().size()) return {};
+  if (missing() || !value().is_array() || index >= value().size()) return absent(path() + "[" + std::to_string(index) + "]");
   return Node::single(value()[index], path() + "[" + std::to_string(index) + "]");
 }
 
@@ -71,7 +72,8 @@ bool Reader::object(const Node& n, const std::vector<std::string_view>& allowed)
     return false;
   }
   for (const Layer& l : n.layers()) {
-    for (const auto& [key, v] : l.value->items()) {
+    for (const auto& item : l.value->items()) {
+      const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       std::string msg = "unknown key \"" + key + "\"";
       auto best = std::min_element(allowed.begin(), allowed.end(), [&](std::string_view a, std::string_view b) {
