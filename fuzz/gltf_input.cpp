@@ -26,7 +26,7 @@ void fuzzGltf(std::string_view bytes) {
   options.loadAllTextures = true;
   loadPart(file, name, options).at(0.0);
   if (clips.empty()) return;
-  options.animation = "0";
+  options.animation = std::to_string(0);  // the first clip; a literal trips a false -Wrestrict in GCC 12 at -O3
   const Scene animated = loadPart(file, name, options);
   // Before the first key, between keys, and far past the end (wrapped, then held).
   for (double t : {-1.0, 0.0, 0.37, 1e4}) animated.at(t);
