@@ -8,9 +8,7 @@ suite=$root/tests/data/suites/reference_small.json
 rm -rf "$work" && mkdir -p "$work"
 cache=$work/cache
 
-fail() { echo "FAIL: $*"; exit 1; }
-# Exit code and combined output of a command, without set -e stopping at the code.
-run() { set +e; "$@" >"$work/log" 2>&1; code=$?; set -e; cat "$work/log"; }
+source "$root/tests/e2e_helpers.sh"
 
 run "$sb" reference "$suite" --scenario 'ref-*' --cache "$cache" --out "$work/out" --threads 2
 test "$code" -eq 0 || fail "first run exited $code"

@@ -11,9 +11,7 @@ suite=$root/tests/data/suites/reference_small.json
 rm -rf "$work" && mkdir -p "$work"
 cache=$work/cache
 
-fail() { echo "FAIL: $*"; exit 1; }
-# Exit code and combined output of a command, without set -e stopping at the code.
-run() { set +e; "$@" >"$work/log" 2>&1; code=$?; set -e; cat "$work/log"; }
+source "$root/tests/e2e_helpers.sh"
 # The same under a file size limit of $1 KiB. The output goes through a pipe, so the log itself is
 # not cut short by the limit.
 full() {
