@@ -50,20 +50,26 @@ ScenarioResult errorResult(const Suite& suite, const Scenario& s, std::string er
 Supervisor::Supervisor(std::vector<std::string> workerArgv) : mArgv(std::move(workerArgv)) {}
 Supervisor::~Supervisor() = default;
 
-bool Supervisor::startWorker(std::string& why) {
+std::optional<EngineDevice> Supervisor::launch(std::string& why, std::optional<int>& exitStatus) {
   mWorker.reset();
   try {
     mWorker = std::make_unique<WorkerProcess>(mArgv);
   } catch (const std::exception& e) {
     why = e.what();
-    return false;
+    return std::nullopt;
   }
   const WorkerEvent hello = mWorker->next(SteadyClock::now() + kStartLimit);
   if (hello.kind == WorkerEvent::Kind::Answer) {
-    // A worker that died since is found by the next request's answer.
-    if (!mRunReport.empty()) mWorker->send(mRunReport);
-    return true;
+    try {
+      const Json d = Json::parse(hello.answer).at("hello").at("device");
+      // A worker that dies after this is found by the next request's answer.
+      if (!mRunReport.empty()) mWorker->send(mRunReport);
+      return EngineDevice{d.at("name"), d.at("driver"), d.at("driver_version"), d.at("mesa_version")};
+    } catch (const std::exception& e) {
+      why = withOutput(std::string("the worker's greeting could not be read: ") + e.what(), *mWorker);
+    }
   } else if (hello.kind == WorkerEvent::Kind::Exited) {
+    exitStatus = hello.status;
     why = withOutput("the worker " + describeExit(hello.status) + " before its engines opened", *mWorker);
   } else if (hello.kind == WorkerEvent::Kind::TimedOut) {
     mWorker->kill();
@@ -73,34 +79,23 @@ bool Supervisor::startWorker(std::string& why) {
     why = "interrupted";
   }
   mWorker.reset();
-  return false;
+  return std::nullopt;
 }
 
 std::optional<EngineDevice> Supervisor::start(int& exitCode) {
-  try {
-    mWorker = std::make_unique<WorkerProcess>(mArgv);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    exitCode = kExitScenarioError;
-    return std::nullopt;
-  }
-  const WorkerEvent hello = mWorker->next(SteadyClock::now() + kStartLimit);
-  if (hello.kind == WorkerEvent::Kind::Answer) {
-    const Json d = Json::parse(hello.answer).at("hello").at("device");
-    return EngineDevice{d.at("name"), d.at("driver"), d.at("driver_version"), d.at("mesa_version")};
-  }
-  // The worker printed its reason (no device with ray tracing, say) and exited with our exit code.
-  if (hello.kind == WorkerEvent::Kind::Exited) {
-    const int status = hello.status;
-    exitCode = WIFEXITED(status) && WEXITSTATUS(status) != 0 ? WEXITSTATUS(status) : kExitScenarioError;
-    if (!WIFEXITED(status)) std::cerr << "error: the renderer's worker " << describeExit(status) << " while opening its device\n";
-  } else if (hello.kind == WorkerEvent::Kind::TimedOut) {
-    std::cerr << "error: the renderer's worker did not open its device within " << kStartLimit.count() << " s\n";
-    exitCode = kExitScenarioError;
+  std::string why;
+  std::optional<int> status;
+  std::optional<EngineDevice> device = launch(why, status);
+  if (device) return device;
+  if (mInterruptedBy != 0) {
+    exitCode = interruptedExitCode(mInterruptedBy);
+  } else if (status && WIFEXITED(*status) && WEXITSTATUS(*status) != 0) {
+    // It printed its reason (no device with ray tracing, say) and exited with the code for it.
+    exitCode = WEXITSTATUS(*status);
   } else {
-    exitCode = interruptedExitCode(hello.signal);
+    std::cerr << "error: the renderer's " << why << "\n";
+    exitCode = kExitScenarioError;
   }
-  mWorker.reset();
   return std::nullopt;
 }
 
@@ -129,7 +124,8 @@ ScenarioResult Supervisor::runOne(const Suite& suite, size_t i, size_t j) {
   auto elapsed = [&] { return std::chrono::duration<double>(SteadyClock::now() - start).count(); };
   if (!mWorker) {
     std::string why;
-    if (!startWorker(why)) return errorResult(suite, s, "a new worker for this scenario could not start: " + why, elapsed());
+    std::optional<int> status;
+    if (!launch(why, status)) return errorResult(suite, s, "a new worker for this scenario could not start: " + why, elapsed());
   }
   if (!mWorker->send(Json{{"scenario", {i, j}}}.dump())) {
     // It died since its last answer; next() below says how.

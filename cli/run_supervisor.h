@@ -33,7 +33,9 @@ class Supervisor {
   RunSummary run(const std::vector<Suite>& suites, const RunOptions& options, ResultSink& sink);
 
  private:
-  bool startWorker(std::string& why);
+  // A new worker, greeted: its device, or nothing with why (its last output included) and, when it
+  // exited, waitpid's status.
+  std::optional<EngineDevice> launch(std::string& why, std::optional<int>& exitStatus);
   ScenarioResult runOne(const Suite& suite, size_t i, size_t j);
 
   std::vector<std::string> mArgv;
