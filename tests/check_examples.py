@@ -2,7 +2,7 @@
 """The CI examples cannot run here, so hold them to the commands they call: every `shadowbench`
 subcommand and flag they use exists (its --help lists it), every ci/ script exists and documents
 each flag given to it, and each pipeline has the sharded nightly's shape: shards that upload, a
-final job that merges and gates on the run group's history.
+final job that merges and gates on the run group's history, and a scheduled ci/sanitize job.
 Usage: check_examples.py SHADOWBENCH ROOT"""
 import re
 import shlex
@@ -106,7 +106,16 @@ for path in examples:
         errors.append(f"{path.name}: no job runs a shard and uploads it")
     if not merges & gates:
         errors.append(f"{path.name}: no final job merges the shards and gates on the group's history")
-    print(f"{path.name}: {len(seen)} commands checked; shards in {sorted(shards)}, merge and gate in {sorted(merges & gates)}")
+    # ci/sanitize takes hours: it belongs to the schedule, never to a push.
+    jobs = doc.get("jobs", doc)
+    sanitize = uses(lambda a: a[0] == "ci/sanitize")
+    if not sanitize:
+        errors.append(f"{path.name}: no job runs ci/sanitize")
+    for job in sorted(sanitize):
+        if "schedule" not in str(jobs[job].get("if", "")) + str(jobs[job].get("rules", "")):
+            errors.append(f"{path.name}: {job}: ci/sanitize runs on every push, not only on the schedule")
+    print(f"{path.name}: {len(seen)} commands checked; shards in {sorted(shards)}, merge and gate in {sorted(merges & gates)}, "
+          f"sanitizers in {sorted(sanitize)}")
 
 if errors:
     print("\n".join(errors))

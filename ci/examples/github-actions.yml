@@ -24,6 +24,15 @@ jobs:
         with:
           name: smoke-${{ matrix.shard }}
           path: out/smoke-${{ matrix.shard }}
+  # Every test under AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer (ci/sanitize):
+  # too long for every push, so nightly, on a runner of its own.
+  sanitize:
+    if: github.event_name == 'schedule'
+    runs-on: [self-hosted, debian-12]
+    timeout-minutes: 360
+    steps:
+      - uses: actions/checkout@v4
+      - run: ci/sanitize
   # The nightly suite in four shards on four runners, each uploading its run folder to one
   # `shadowbench serve` backed by PostgreSQL (its address a repository variable, its token a secret);
   # a shard's own exit code does not stop the pipeline: the last job merges the shards into one run

@@ -16,6 +16,13 @@ smoke:
     when: always
     paths: [out/smoke]
     reports: {junit: out/smoke/junit.xml}
+# Every test under AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer (ci/sanitize):
+# too long for every push, so from the schedule only.
+sanitize:
+  stage: quality
+  rules: [{if: '$CI_PIPELINE_SOURCE == "schedule"'}]
+  timeout: 6h
+  script: [ci/sanitize]
 # The nightly suite in four shards, each uploading its run folder to one `shadowbench serve` backed by
 # PostgreSQL (SHADOWBENCH_URL and SHADOWBENCH_TOKEN are CI/CD variables); the merge job gates on the
 # merged run's exit code and on what the history analysis found in this pipeline's runs.
