@@ -126,8 +126,10 @@ assert printed - 1 <= held <= printed, (held, printed)
 print(held)
 PY
 )
-    xmllint --noout --schema "$xsd" "$out/junit.xml" 2>/dev/null
-    grep -q '</html>' "$out/report.html"
+    # report.json is renamed into place first and the views after it: a kill between those renames
+    # leaves the views of the first write absent, which is whole; present, each must be valid.
+    if [[ -f $out/junit.xml ]]; then xmllint --noout --schema "$xsd" "$out/junit.xml" 2>/dev/null || { echo "$out/junit.xml: not valid" >&2; false; }; fi
+    if [[ -f $out/report.html ]]; then grep -q '</html>' "$out/report.html" || { echo "$out/report.html: cut short" >&2; false; }; fi
   else
     test "$printed" -le 1
   fi
