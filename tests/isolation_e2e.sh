@@ -42,7 +42,8 @@ no_worker_left() {
 echo "--- a crash and a hang cost one scenario each"
 set +e
 start=$SECONDS
-"$sb" run "$root/tests/data/suites/faults.json" --out "$work/faults" --cache "$cache" >"$work/faults.log" 2>&1
+# With the validation layer on: the worker that replaced the dead ones must end with no message of it.
+SHADOWBENCH_VALIDATION=1 "$sb" run "$root/tests/data/suites/faults.json" --out "$work/faults" --cache "$cache" >"$work/faults.log" 2>&1
 code=$?
 set -e
 cat "$work/faults.log"
@@ -53,6 +54,7 @@ grep -q '^pass  faults/before' "$work/faults.log"
 grep -Eq "^error  faults/crashes \([0-9]+ s\): the renderer's worker process killed by signal (11 \(SIGSEGV\)|6 \(SIGABRT\)) while running this scenario" "$work/faults.log"
 grep -Eq '^error  faults/hangs \(1[0-9] s\): no result within 12 s \(time_limit_s 2 and a grace\): the worker was killed' "$work/faults.log"
 grep -q '^pass  faults/after' "$work/faults.log"
+grep -q '^validation layer: 0 errors, 0 warnings$' "$work/faults.log"
 check_reports "$work/faults" before crashes hangs after
 python3 - "$work/faults/report.json" <<'PY'
 import json, sys
