@@ -19,7 +19,6 @@
 #include "shadowbench/store/store_sink.h"
 #include "worker_process.h"
 
-#include <csignal>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -244,8 +243,7 @@ int runRun(const RunCommandOptions& o) {
     return kExitStoreError;
   }
   if (summary.exitCode >= kExitSignalBase) {
-    const char* name = ::sigabbrev_np(summary.exitCode - kExitSignalBase);
-    std::cerr << "interrupted by SIG" << (name ? name : "?") << ": the " << summary.results.size()
+    std::cerr << "interrupted by " << interruptSignalName(summary.exitCode - kExitSignalBase) << ": the " << summary.results.size()
               << " finished scenarios are in the reports, the rest did not run\n";
   }
   const bool reportWhole = report.writeError().empty();

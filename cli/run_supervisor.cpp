@@ -34,11 +34,7 @@ std::string withOutput(std::string what, const WorkerProcess& w) {
 }
 
 ScenarioResult errorResult(const Suite& suite, const Scenario& s, std::string error, double seconds) {
-  ScenarioResult r;
-  r.name = s.name;
-  r.suite = suite.name;
-  r.suiteFile = suite.file;
-  r.description = s.description;
+  ScenarioResult r = resultOf(suite, s);
   r.status = Status::Error;
   r.error = std::move(error);
   r.seconds = seconds;
@@ -127,9 +123,7 @@ ScenarioResult Supervisor::runOne(const Suite& suite, size_t i, size_t j) {
     std::optional<int> status;
     if (!launch(why, status)) return errorResult(suite, s, "a new worker for this scenario could not start: " + why, elapsed());
   }
-  if (!mWorker->send(Json{{"scenario", {i, j}}}.dump())) {
-    // It died since its last answer; next() below says how.
-  }
+  mWorker->send(Json{{"scenario", {i, j}}}.dump());  // one that died since its last answer: next() says how
   const WorkerEvent e = mWorker->next(start + watchdogLimit(s.timeLimitS));
   switch (e.kind) {
     case WorkerEvent::Kind::Answer: {
@@ -185,10 +179,9 @@ RunSummary Supervisor::run(const std::vector<Suite>& suites, const RunOptions& o
   }
   if (mWorker) mWorker->finish(std::chrono::seconds(30));
   mWorker.reset();
-  summary.exitCode = mInterruptedBy != 0 ? interruptedExitCode(mInterruptedBy) : exitCodeFor(summary.results);
   run.end = utcNow();
-  run.exitCode = summary.exitCode;
   run.interruptedBy = mInterruptedBy;
+  summary.exitCode = run.exitCode = runExitCode(run, summary.results);
   sink.runFinish(run);
   return summary;
 }

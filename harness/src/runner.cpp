@@ -9,6 +9,7 @@
 #include <fnmatch.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <ctime>
 #include <set>
@@ -171,13 +172,18 @@ std::vector<std::pair<size_t, size_t>> selectScenarios(const std::vector<Suite>&
   return out;
 }
 
-ScenarioResult runScenario(const Suite& suite, const Scenario& s, RendererEngine& renderer, ReferenceEngine& reference,
-                           const BaselineLookup& baselines, const RunOptions& o) {
+ScenarioResult resultOf(const Suite& suite, const Scenario& s) {
   ScenarioResult r;
   r.name = s.name;
   r.suite = suite.name;
   r.suiteFile = suite.file;
   r.description = s.description;
+  return r;
+}
+
+ScenarioResult runScenario(const Suite& suite, const Scenario& s, RendererEngine& renderer, ReferenceEngine& reference,
+                           const BaselineLookup& baselines, const RunOptions& o) {
+  ScenarioResult r = resultOf(suite, s);
   auto start = Clock::now();
   try {
     runOne(suite, s, renderer, reference, baselines, o, r);
@@ -230,5 +236,17 @@ int exitCodeFor(const std::vector<ScenarioResult>& results) {
 }
 
 int interruptedExitCode(int signal) { return kExitSignalBase + signal; }
+
+int runExitCode(const RunInfo& run, const std::vector<ScenarioResult>& results) {
+  return run.interruptedBy != 0 ? interruptedExitCode(run.interruptedBy) : exitCodeFor(results);
+}
+
+std::string_view interruptSignalName(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    default: return {};
+  }
+}
 
 }  // namespace sb

@@ -5,7 +5,6 @@
 #include "templates.h"
 
 #include <algorithm>
-#include <csignal>
 #include <set>
 #include <stdexcept>
 
@@ -37,13 +36,12 @@ std::string header(const RunInfo& run, const std::vector<ScenarioResult>& result
   s += "run <b>" + esc(run.id) + "</b> · suites <b>" + suites + "</b><br>";
   s += "started <b>" + esc(run.start) + "</b> · " + (run.end.empty() ? "<b>still running</b> (this page is rewritten after every scenario)" : "ended <b>" + esc(run.end) + "</b>");
   if (run.interruptedBy != 0)
-    s += std::string(" · <b class=\"interrupted\">interrupted by ") + (run.interruptedBy == SIGINT ? "SIGINT" : "SIGTERM") +
+    s += " · <b class=\"interrupted\">interrupted by " + std::string(interruptSignalName(run.interruptedBy)) +
          "</b>: the scenarios below finished, the rest did not run";
   s += " · commit <b>" + (run.commit.empty() ? std::string("unknown") : esc(run.commit.substr(0, 12))) + "</b> · host <b>" + esc(run.host) + "</b><br>";
   s += "device <b>" + esc(run.device.name) + "</b> · driver <b>" + esc(run.device.driver) + " " + esc(run.device.driverVersion) + "</b>";
   if (!run.device.mesaVersion.empty()) s += " · Mesa <b>" + esc(run.device.mesaVersion) + "</b>";
-  const int code = run.interruptedBy != 0 ? interruptedExitCode(run.interruptedBy) : exitCodeFor(results);
-  s += " · exit code <b>" + std::to_string(code) + "</b></div></div><div class=\"counts\">";
+  s += " · exit code <b>" + std::to_string(runExitCode(run, results)) + "</b></div></div><div class=\"counts\">";
   for (Status st : {Status::Fail, Status::Error, Status::Inconclusive, Status::Pass})
     s += std::string("<div class=\"count ") + toString(st) + "\"><b>" + std::to_string(counts[st]) + "</b>" + toString(st) + "</div>";
   return s + "</div></div>";

@@ -1,7 +1,6 @@
 #include "shadowbench/reports/report_json.h"
 
 #include <chrono>
-#include <csignal>
 #include <ctime>
 #include <stdexcept>
 
@@ -107,11 +106,11 @@ Json reportJson(const RunInfo& run, const std::vector<ScenarioResult>& results) 
   for (const ScenarioResult& r : results)
     for (const auto& [part, s] : r.harnessSeconds) seconds[part] += s;
   Json runJ = runIdentityJson(run);
-  if (run.interruptedBy == SIGINT || run.interruptedBy == SIGTERM) runJ["interrupted_by"] = run.interruptedBy == SIGINT ? "SIGINT" : "SIGTERM";
+  if (const std::string_view by = interruptSignalName(run.interruptedBy); !by.empty()) runJ["interrupted_by"] = by;
   runJ["machine_workload_ms"] = run.workloadMs;
   runJ["harness_seconds"] = seconds;
   return Json{{"schema_version", kReportSchemaVersion}, {"run", runJ}, {"scenarios", scenarios}, {"summary", summary},
-              {"exit_code", run.interruptedBy != 0 ? interruptedExitCode(run.interruptedBy) : exitCodeFor(results)}};
+              {"exit_code", runExitCode(run, results)}};
 }
 
 }  // namespace sb

@@ -207,8 +207,9 @@ ReadReport readReportJson(const nlohmann::ordered_json& j, const std::string& na
   if (std::string shard = r.optStr(run, "shard"); !shard.empty()) out.run.shard = shard;
   out.run.end = r.optStr(run, "end");
   if (const std::string by = r.optStr(run, "interrupted_by"); !by.empty()) {
-    if (by != "SIGINT" && by != "SIGTERM") throw InputError(name, "run.interrupted_by", "expected SIGINT or SIGTERM, got \"" + by + "\"");
-    out.run.interruptedBy = by == "SIGINT" ? SIGINT : SIGTERM;
+    for (int sig : {SIGINT, SIGTERM})
+      if (by == interruptSignalName(sig)) out.run.interruptedBy = sig;
+    if (out.run.interruptedBy == 0) throw InputError(name, "run.interrupted_by", "expected SIGINT or SIGTERM, got \"" + by + "\"");
   }
   if (run.contains("suites") && run["suites"].is_array())
     for (const Json& s : run["suites"])

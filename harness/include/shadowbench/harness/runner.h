@@ -72,6 +72,9 @@ struct RunSummary {
 // Scenarios the options select, in suite order: (suite index, scenario index).
 std::vector<std::pair<size_t, size_t>> selectScenarios(const std::vector<Suite>& suites, const RunOptions& o);
 
+// A result that names the scenario (suite, file, name, description) and holds nothing measured yet.
+ScenarioResult resultOf(const Suite& suite, const Scenario& scenario);
+
 // One scenario of a suite, whatever happens in it: an exception makes it `error` with the reason.
 // What runSuites does for each selected scenario, and what a worker process does for its supervisor.
 ScenarioResult runScenario(const Suite& suite, const Scenario& scenario, RendererEngine& renderer, ReferenceEngine& reference,
@@ -86,5 +89,10 @@ int exitCodeFor(const std::vector<ScenarioResult>& results);
 // A run a signal stopped exits as a shell reports a process that signal ended: 128 + its number
 // (130 for SIGINT, 143 for SIGTERM), whatever the finished scenarios' verdicts.
 int interruptedExitCode(int signal);
+// A run's exit code as its reports give it: the signal's when one stopped it, else exitCodeFor.
+int runExitCode(const RunInfo& run, const std::vector<ScenarioResult>& results);
+// "SIGINT" or "SIGTERM", the signals that stop a run (report.json's run.interrupted_by); empty for
+// any other number.
+std::string_view interruptSignalName(int signal);
 
 }  // namespace sb
