@@ -2,6 +2,9 @@
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(sb $<TARGET_FILE:shadowbench>)
+# Every test that renders runs under the Vulkan validation layer and fails on any of its messages, in
+# any process it starts (docs/reliability.md, "Vulkan validation").
+set(validated ${CMAKE_CURRENT_SOURCE_DIR}/validated.sh --)
 
 function(e2e name code pattern)
   add_test(NAME e2e.${name} COMMAND ${expect} ${code} ${pattern} -- ${ARGN})
@@ -40,9 +43,9 @@ add_test(NAME e2e.bless COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bless_e2e.sh ${sb} $
 set_tests_properties(e2e.bless PROPERTIES LABELS e2e)
 add_test(NAME e2e.store_import COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_import_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}/reports/tests/data/golden_report.json)
 set_tests_properties(e2e.store_import PROPERTIES LABELS e2e)
-add_test(NAME e2e.run_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-e2e)
+add_test(NAME e2e.run_smoke COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-e2e)
 set_tests_properties(e2e.run_smoke PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
-add_test(NAME e2e.isolation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isolation_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/isolation)
+add_test(NAME e2e.isolation COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/isolation_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/isolation)
 set_tests_properties(e2e.isolation PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
 # No Vulkan driver at all, and a device whose ray tracing is hidden by the renderer's test hook: a
 # clear message and exit 3 (docs/exit-codes.md); the Embree reference needs no device.
@@ -55,8 +58,20 @@ add_test(NAME e2e.reference_without_vulkan_driver
                  --scenario before --cache ${CMAKE_CURRENT_BINARY_DIR}/no-driver-cache --out ${CMAKE_CURRENT_BINARY_DIR}/no-driver-reference)
 add_test(NAME e2e.run_without_ray_tracing
          COMMAND ${CMAKE_COMMAND} -E env SHADOWBENCH_HIDE_DEVICE_EXTENSIONS=VK_KHR_ray_tracing_pipeline
-                 ${expect} 3 "^  .+: VK_KHR_ray_tracing_pipeline$" -- ${sb} run ${data}/suites/faults.json
+                 ${CMAKE_CURRENT_SOURCE_DIR}/validated.sh -- ${expect} 3 "^  .+: VK_KHR_ray_tracing_pipeline$" -- ${sb} run ${data}/suites/faults.json
                  --scenario before --out ${CMAKE_CURRENT_BINARY_DIR}/no-ray-tracing)
+# The validation check fails a test whose run passed when one of its workers misused Vulkan; the
+# same run without the misusing scenario passes it.
+add_test(NAME e2e.validation_check_fails_on_a_message
+         COMMAND ${expect} 1 "FAIL \\(validated.sh\\): 1 of 1 Vulkan instances had validation messages:" --
+                 ${validated} ${sb} run ${data}/suites/invalid_vulkan_use.json --out ${CMAKE_CURRENT_BINARY_DIR}/invalid-vulkan-use
+                 --cache ${CMAKE_CURRENT_BINARY_DIR}/invalid-vulkan-use-cache)
+add_test(NAME e2e.validation_check_passes_without_one
+         COMMAND ${expect} 0 "validated.sh: 1 Vulkan instances, 0 validation messages" --
+                 ${validated} ${sb} run ${data}/suites/invalid_vulkan_use.json --scenario healthy --out ${CMAKE_CURRENT_BINARY_DIR}/valid-vulkan-use
+                 --cache ${CMAKE_CURRENT_BINARY_DIR}/invalid-vulkan-use-cache)
+set_tests_properties(e2e.validation_check_fails_on_a_message e2e.validation_check_passes_without_one PROPERTIES
+                     LABELS "e2e;lavapipe" WORKING_DIRECTORY ${SHADOWBENCH_SOURCE_DIR} RESOURCE_LOCK invalid-vulkan-use-cache)
 set_tests_properties(e2e.run_without_vulkan_driver e2e.reference_without_vulkan_driver PROPERTIES LABELS e2e WORKING_DIRECTORY ${SHADOWBENCH_SOURCE_DIR})
 set_tests_properties(e2e.run_without_ray_tracing PROPERTIES LABELS "e2e;lavapipe" WORKING_DIRECTORY ${SHADOWBENCH_SOURCE_DIR})
 add_test(NAME e2e.reference COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reference-e2e)
@@ -64,26 +79,26 @@ set_tests_properties(e2e.reference PROPERTIES LABELS e2e TIMEOUT 300)
 # `reference` on a full disk (ulimit -f): the cache and the --out copies (docs/reliability.md).
 add_test(NAME e2e.write_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/write_faults_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write-faults)
 set_tests_properties(e2e.write_faults PROPERTIES LABELS e2e TIMEOUT 300)
-add_test(NAME e2e.run_write_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_write_faults_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-write-faults)
+add_test(NAME e2e.run_write_faults COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/run_write_faults_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run-write-faults)
 set_tests_properties(e2e.run_write_faults PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600 SKIP_RETURN_CODE 77)
-add_test(NAME e2e.device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)
+add_test(NAME e2e.device_check COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/device_check_e2e.sh ${CMAKE_BINARY_DIR} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/device-check)
 set_tests_properties(e2e.device_check PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
-add_test(NAME e2e.store_sqlite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-sqlite sqlite)
+add_test(NAME e2e.store_sqlite COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-sqlite sqlite)
 set_tests_properties(e2e.store_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600)
-add_test(NAME e2e.store_postgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-postgres postgres
+add_test(NAME e2e.store_postgres COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-postgres postgres
          ${CMAKE_BINARY_DIR}/postgres/uri)
 set_tests_properties(e2e.store_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 FIXTURES_REQUIRED postgres)
-add_test(NAME e2e.store_history_sqlite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+add_test(NAME e2e.store_history_sqlite COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/store-history-sqlite sqlite)
 # The cost proofs time the renderer: alone on the machine, not beside other tests.
 set_tests_properties(e2e.store_history_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 900 RUN_SERIAL ON)
-add_test(NAME e2e.store_history_postgres COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+add_test(NAME e2e.store_history_postgres COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/store-history-postgres postgres ${CMAKE_BINARY_DIR}/postgres/uri)
 set_tests_properties(e2e.store_history_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 900 FIXTURES_REQUIRED postgres RUN_SERIAL ON)
-add_test(NAME e2e.merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/merge_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/merge)
+add_test(NAME e2e.merge COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/merge_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/merge)
 # Equal statuses need the smoke suite's cost control to fail in each of the three runs: alone too.
 set_tests_properties(e2e.merge PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 600 RUN_SERIAL ON)
-add_test(NAME e2e.service COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/service_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/service)
+add_test(NAME e2e.service COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/service_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/service)
 set_tests_properties(e2e.service PROPERTIES LABELS "e2e;lavapipe;browser" TIMEOUT 300)
 add_subdirectory(proofs)
 
@@ -95,7 +110,7 @@ add_test(NAME docs.module_graph COMMAND ${Python3_EXECUTABLE} ${SHADOWBENCH_SOUR
 set_tests_properties(docs.standalone docs.module_graph PROPERTIES LABELS unit)
 set_tests_properties(docs.module_graph PROPERTIES TIMEOUT 180)
 # The examples' sharded pipeline on one machine (ci/examples/local-shards), with its own PostgreSQL server.
-add_test(NAME e2e.local_shards COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/local_shards_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
+add_test(NAME e2e.local_shards COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/local_shards_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/local-shards)
 set_tests_properties(e2e.local_shards PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 RUN_SERIAL ON)
 # The CI examples use only commands, subcommands and flags that exist, in the sharded nightly's shape.

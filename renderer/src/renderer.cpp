@@ -139,6 +139,7 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   // debug.fault: the two ways a driver takes the process that called it down, for the supervisor's tests.
   if (s.renderer.debug.fault == DebugFault::Crash) std::raise(SIGSEGV);
   if (s.renderer.debug.fault == DebugFault::Hang) device.waitOnUnsignalledFence();
+  if (s.renderer.debug.fault == DebugFault::InvalidVulkanUse) device.createBufferWithoutUsage();
   double t = s.timeOfFrame(frame);
   FrameGeometry geometry = scene.at(t);
 

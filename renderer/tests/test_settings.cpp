@@ -269,5 +269,21 @@ TEST(Settings, FaultCrashesOrHangsTheRenderer) {
   EXPECT_GT(render(softEdge({{"debug", {{"fault", "none"}}}})).counters.raysTraced, 0u);
 }
 
+// What the tests' validation check (tests/validated.sh) is tested with: a frame that breaks a
+// valid-usage rule is counted by the layer and still renders. A renderer of its own, so that the
+// shared one stays clean.
+TEST(Settings, FaultInvalidVulkanUseIsReportedByTheValidationLayer) {
+  Renderer own(RendererOptions{"", true});
+  Scenario s = softEdge({{"debug", {{"fault", "invalid_vulkan_use"}}}});
+  FrameResult f = own.renderFrame(s, buildScene(s), 0);
+  EXPECT_GT(f.counters.raysTraced, 0u);
+  ValidationCounts v = own.validation();
+  ASSERT_TRUE(v.enabled) << "VK_LAYER_KHRONOS_validation is part of the test set-up (vulkan-validationlayers)";
+  EXPECT_GE(v.errors, 1u);
+  ASSERT_FALSE(v.messages.empty());
+  EXPECT_NE(v.messages[0].find("usage"), std::string::npos) << v.messages[0];
+  EXPECT_EQ(test::renderer().validation().errors, 0u);
+}
+
 }  // namespace
 }  // namespace sb

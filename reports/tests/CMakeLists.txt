@@ -19,6 +19,6 @@ set_tests_properties(junit_schema PROPERTIES LABELS unit)
 # report.html in headless Chromium, on a real run of small suites (lavapipe): renders without
 # errors, every image loads, the flip control flips; the screenshot stays in the build tree.
 add_test(NAME browser.report_html
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_report_test.sh $<TARGET_FILE:shadowbench> ${SHADOWBENCH_SOURCE_DIR}
+         COMMAND ${SHADOWBENCH_SOURCE_DIR}/tests/validated.sh -- ${CMAKE_CURRENT_SOURCE_DIR}/browser_report_test.sh $<TARGET_FILE:shadowbench> ${SHADOWBENCH_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser.report_html PROPERTIES LABELS "browser;lavapipe" TIMEOUT 600)

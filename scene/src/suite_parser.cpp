@@ -26,7 +26,8 @@ constexpr EnumName<DepthMode> kDepthModes[] = {
 constexpr EnumName<ReferenceMode> kReferenceModes[] = {{"independent", ReferenceMode::Independent},
                                                        {"matched", ReferenceMode::Matched}};
 constexpr EnumName<JitterSequence> kJitterSequences[] = {{"none", JitterSequence::None}, {"halton23", JitterSequence::Halton23}};
-constexpr EnumName<DebugFault> kDebugFaults[] = {{"none", DebugFault::None}, {"crash", DebugFault::Crash}, {"hang", DebugFault::Hang}};
+constexpr EnumName<DebugFault> kDebugFaults[] = {{"none", DebugFault::None}, {"crash", DebugFault::Crash}, {"hang", DebugFault::Hang},
+                                                {"invalid_vulkan_use", DebugFault::InvalidVulkanUse}};
 constexpr EnumName<Comparison> kComparisons[] = {{"<", Comparison::Less},          {"<=", Comparison::LessEqual},
                                                  {">", Comparison::Greater},       {">=", Comparison::GreaterEqual},
                                                  {"baseline", Comparison::Baseline}};

@@ -2,6 +2,9 @@
 
 #include "vk/memory.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +23,21 @@ const std::vector<const char*> kRequiredExtensions = {
     VK_KHR_RAY_TRACING_PIPELINE_EXTENSION_NAME,
     VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME,
 };
+
+// SHADOWBENCH_VALIDATION_LOG=FILE: each instance that ran under the layer appends its counts and
+// first messages there when it ends, one write with O_APPEND, so that a test wrapper can check every
+// process a command started (a run's workers included) whatever the command does with its output.
+void appendValidationLog(const ValidationCounts& counts) {
+  const char* path = std::getenv("SHADOWBENCH_VALIDATION_LOG");
+  if (!path || !*path) return;
+  std::string text = "instance pid=" + std::to_string(getpid()) + " errors=" + std::to_string(counts.errors) +
+                     " warnings=" + std::to_string(counts.warnings) + "\n";
+  for (const std::string& m : counts.messages) text += "  " + m.substr(0, 2000) + "\n";
+  const int fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // the wrapper then finds no line for this process and fails
+  [[maybe_unused]] const ssize_t written = write(fd, text.data(), text.size());
+  close(fd);
+}
 
 bool layerAvailable(const char* name) {
   uint32_t n = 0;
@@ -134,6 +152,7 @@ Instance::Instance(bool validation) {
 
 Instance::~Instance() {
   if (mMessenger) {
+    appendValidationLog(validation());
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(mInstance, "vkDestroyDebugUtilsMessengerEXT"));
     if (destroy) destroy(mInstance, mMessenger, nullptr);
@@ -390,6 +409,16 @@ void Device::waitOnUnsignalledFence() const {
   check(vkResetFences(mDevice, 1, &mFence), "vkResetFences");
   check(vkWaitForFences(mDevice, 1, &mFence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   throw RenderError("vkWaitForFences returned on a fence nothing signals");
+}
+
+void Device::createBufferWithoutUsage() const {
+  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  ci.size = 256;
+  ci.usage = 0;
+  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  check(vkCreateBuffer(mDevice, &ci, nullptr, &buffer), "vkCreateBuffer (debug.fault invalid_vulkan_use)");
+  vkDestroyBuffer(mDevice, buffer, nullptr);
 }
 
 }  // namespace sb::vk

@@ -78,6 +78,9 @@ class Device {
   // Waits with no timeout on a fence nothing will signal: a GPU hang as the harness sees one, a
   // Vulkan call that never returns (debug.fault "hang").
   void waitOnUnsignalledFence() const;
+  // A call that breaks a valid-usage rule (VkBufferCreateInfo::usage must not be 0) and that drivers
+  // survive: what the validation check of the tests is tested with (debug.fault "invalid_vulkan_use").
+  void createBufferWithoutUsage() const;
 
  private:
   // The constructor's steps, in order, once mPhysical and mInfo are chosen.

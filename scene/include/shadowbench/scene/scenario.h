@@ -28,8 +28,9 @@ struct SourceRef {
 enum class DepthMode : uint8_t { Jittered, Unjittered, Reconstructed };
 enum class ReferenceMode : uint8_t { Independent, Matched };
 enum class JitterSequence : uint8_t { None, Halton23 };
-// A renderer that dies or never returns, on purpose: what crash isolation (docs/reliability.md) is tested with.
-enum class DebugFault : uint8_t { None, Crash, Hang };
+// A renderer that dies or never returns, on purpose: what crash isolation (docs/reliability.md) is
+// tested with; or one that misuses Vulkan, what the validation check of the tests is tested with.
+enum class DebugFault : uint8_t { None, Crash, Hang, InvalidVulkanUse };
 enum class Comparison : uint8_t { Less, LessEqual, Greater, GreaterEqual, Baseline };
 // Region and BufferName are the vocabulary's (shadowbench/vocabulary/names.h). The accumulated
 // buffer is the mean of the visibility buffer over the timed frames of a still scenario, the
@@ -112,7 +113,7 @@ struct DebugSettings {
   // unlike delayMs, a host sleep the GPU timestamps never see.
   float retrace = 0.0f;
   std::map<std::string, double> delayMs;      // pass name -> extra milliseconds
-  DebugFault fault = DebugFault::None;        // each frame: SIGSEGV, or a fence wait that never returns
+  DebugFault fault = DebugFault::None;        // each frame: SIGSEGV, a fence wait that never returns, or a call the validation layer reports
   bool operator==(const DebugSettings&) const = default;
 };
 
