@@ -55,6 +55,9 @@ add_custom_command(OUTPUT ${SB_EMBEDDED_CPP}
   DEPENDS ${SB_SPIRV_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_spirv.cmake
   COMMENT "Embedding SPIR-V" VERBATIM)
 
+# One folder per pass of the frame graph (src/passes/frame_graph.cpp lists them): a new pass's sources
+# join the library without an edit here.
+file(GLOB pass_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/passes/*/*.cpp)
 add_library(shadowbench_renderer
   src/renderer.cpp
   src/frame_uniforms.cpp
@@ -69,12 +72,8 @@ add_library(shadowbench_renderer
   src/vk/descriptors.cpp
   src/vk/timer.cpp
   src/vk/shaders.cpp
-  src/passes/accel/scene_buffers.cpp
-  src/passes/accel/accel_pass.cpp
-  src/passes/gbuffer/gbuffer_pass.cpp
-  src/passes/shadows/shadow_pass.cpp
-  src/passes/denoise/denoise_pass.cpp
-  src/passes/composite/composite.cpp
+  src/passes/frame_graph.cpp
+  ${pass_sources}
   ${SB_EMBEDDED_CPP}
 )
 add_library(shadowbench::renderer ALIAS shadowbench_renderer)

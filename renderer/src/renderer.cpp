@@ -1,14 +1,12 @@
-// The renderer: owns the device and the passes, and runs the frame graph (accel -> G-buffer(s) ->
-// shadows) in two submissions: the AS builds first (so the TLAS exists before the frame's descriptors
-// are written), then raster and ray tracing.
+// The renderer: owns the device and the passes, and drives the frame graph (passes/frame_graph.cpp) in
+// its two submissions: the AS builds first (so the TLAS exists before the frame's descriptors are
+// written), then raster and ray tracing; then reads back what the passes produced, by slot name.
 #include "shadowbench/renderer/renderer.h"
 
 #include "frame_uniforms.h"
-#include "passes/accel/accel_pass.h"
 #include "passes/accel/scene_buffers.h"
-#include "passes/denoise/denoise_pass.h"
-#include "passes/gbuffer/gbuffer_pass.h"
-#include "passes/shadows/shadow_pass.h"
+#include "passes/frame_pass.h"
+#include "shared/host_device.h"
 #include "shadowbench/scene/shadow_light.h"
 #include "vk/descriptors.h"
 #include "vk/device.h"
@@ -75,37 +73,31 @@ struct Renderer::Impl {
         descriptors(device),
         timer(device, kMaxTimedPasses),
         sceneBuffers(device),
-        accel(device),
-        gbufferJittered(device, descriptors, Pass::Gbuffer, shared::kCameraJittered),
-        gbufferUnjittered(device, descriptors, Pass::GbufferUnjittered, shared::kCameraUnjittered),
-        shadows(device, descriptors, shadowTracing(o)) {}
+        tracing(shadowTracing(o)) {
+    passes.resize(passes::frameGraph().size());
+    const passes::PassDeps deps{device, descriptors, tracing};
+    for (size_t i = 0; i < passes.size(); ++i) {
+      const passes::GraphEntry& e = passes::frameGraph()[i];
+      if (e.made == passes::GraphEntry::Made::WithRenderer) passes[i] = e.make(deps);
+    }
+  }
 
   vk::Instance instance;
   vk::Device device;
   vk::FrameDescriptors descriptors;
   vk::PassTimer timer;
   passes::SceneBuffers sceneBuffers;
-  passes::AccelPass accel;
-  passes::GBufferPass gbufferJittered;
-  passes::GBufferPass gbufferUnjittered;  // the talk's fix 1: an extra non-jittered depth pass
-  passes::ShadowPass shadows;
-  std::unique_ptr<passes::DenoisePass> denoise;  // made the first time a scenario enables it
+  ShadowTracing tracing;
+  std::vector<std::unique_ptr<passes::FramePass>> passes;  // by frameGraph() index; made the first time each runs
   vk::Buffer uniforms;
   vk::Buffer lights;
   vk::Readback readback;
 
   FrameResult render(const Scenario& s, const Scene& scene, uint32_t frame);
-  // What the second submission of a frame records, decided once its inputs are bound.
-  struct FrameSetup {
-    bool extraPass = false;  // the non-jittered G-buffer pass (depth_mode: unjittered)
-    bool traced = false;     // a TLAS and at least one light
-    bool denoising = false;
-    const passes::GBufferPass* shading = nullptr;  // the G-buffer the shadow rays start from
-  };
   std::vector<uint32_t> uploadFrameInputs(const Scenario& s, uint32_t frame, double t);
-  FrameSetup bindFrame(const Scenario& s, const std::vector<uint32_t>& lightTypes);
-  void finishFrame(const Scenario& s, const FrameSetup& f, FrameResult& out);
-  void readBack(const Scenario& s, const passes::GBufferPass& gbuffer, bool denoised, FrameResult& out);
+  void runSubmission(passes::Submission submission, passes::FrameContext& frame);
+  void finishFrame(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
+  void readBack(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
   void blendHistory(const Scenario& s, FrameResult& out);
   std::vector<std::vector<float>> history;  // the previous frame's visibility per light (debug.historyWeight)
 };
@@ -136,34 +128,48 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   out.width = s.width;
   out.height = s.height;
   out.frame = frame;
-  // debug.fault: the two ways a driver takes the process that called it down, for the supervisor's tests.
+  // debug.fault: the two ways a driver takes the process that called it down, for the supervisor's
+  // tests, and a call the validation layer reports, for the tests' validation check.
   if (s.renderer.debug.fault == DebugFault::Crash) std::raise(SIGSEGV);
   if (s.renderer.debug.fault == DebugFault::Hang) device.waitOnUnsignalledFence();
   if (s.renderer.debug.fault == DebugFault::InvalidVulkanUse) device.createBufferWithoutUsage();
   double t = s.timeOfFrame(frame);
   FrameGeometry geometry = scene.at(t);
 
-  // --- submission 1: acceleration structures ---
-  bool rebuilt = sceneBuffers.update(scene, geometry);
+  passes::FrameContext f{s, geometry, sceneBuffers, descriptors, timer, out.counters};
+  f.rebuilt = sceneBuffers.update(scene, geometry);
   sceneBuffers.updateInstances(geometry);
-  VkCommandBuffer cmd = device.beginCommands();
-  timer.reset(cmd);
-  if (!geometry.instances.empty()) accel.record(cmd, timer, sceneBuffers, geometry, rebuilt, out.counters);
-  device.submitAndWait(cmd);
-
-  // --- submission 2: raster and shadows ---
-  const std::vector<uint32_t> lightTypes = uploadFrameInputs(s, frame, t);
-  const FrameSetup f = bindFrame(s, lightTypes);
-  cmd = device.beginCommands();
-  gbufferJittered.record(cmd, timer, sceneBuffers);
-  if (f.extraPass) gbufferUnjittered.record(cmd, timer, sceneBuffers);
-  // Without geometry there is nothing to trace against (and no TLAS to bind): every pixel is uncovered.
-  if (f.traced) shadows.record(cmd, timer, lightTypes, s.renderer.adaptive.enabled);
-  if (f.denoising) denoise->record(cmd, timer, static_cast<uint32_t>(lightTypes.size()));
-  device.submitAndWait(cmd);
+  runSubmission(passes::Submission::AccelerationStructures, f);
+  f.lightTypes = uploadFrameInputs(s, frame, t);
+  descriptors.bindBuffer(shared::kBindFrame, uniforms);
+  descriptors.bindBuffer(shared::kBindLights, lights);
+  sceneBuffers.bind(descriptors);
+  runSubmission(passes::Submission::Frame, f);
 
   finishFrame(s, f, out);
   return out;
+}
+
+// One command buffer: every pass of the submission that runs this frame prepares (outputs sized and
+// bound: a set may not change while a command buffer uses it), then each records, in the graph's order.
+void Renderer::Impl::runSubmission(passes::Submission submission, passes::FrameContext& f) {
+  const passes::PassDeps deps{device, descriptors, tracing};
+  std::vector<passes::FramePass*> running;
+  for (size_t i = 0; i < passes.size(); ++i) {
+    const passes::GraphEntry& e = passes::frameGraph()[i];
+    if (e.submission != submission || !e.runs(f)) continue;
+    if (!passes[i]) passes[i] = e.make(deps);
+    passes[i]->prepare(f);
+    for (const passes::Slot& slot : e.slots()) {
+      if (slot.use != passes::SlotUse::Output) continue;
+      if (const vk::Buffer* b = passes[i]->output(slot.name)) f.outputs[slot.name] = b;
+    }
+    running.push_back(passes[i].get());
+  }
+  VkCommandBuffer cmd = device.beginCommands();
+  if (submission == passes::Submission::AccelerationStructures) timer.reset(cmd);  // the frame's first
+  for (passes::FramePass* p : running) p->record(cmd, f);
+  device.submitAndWait(cmd);
 }
 
 // The frame's uniforms and lights, written where the shaders read them; the light types, which pick
@@ -194,34 +200,8 @@ std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint3
   return lightTypes;
 }
 
-// Sizes the passes' outputs for the scenario and writes the descriptors, before recording: the set may
-// not change while a command buffer uses it.
-Renderer::Impl::FrameSetup Renderer::Impl::bindFrame(const Scenario& s, const std::vector<uint32_t>& lightTypes) {
-  FrameSetup f;
-  gbufferJittered.resize(s.width, s.height);
-  f.extraPass = s.renderer.depthMode == DepthMode::Unjittered;
-  if (f.extraPass) gbufferUnjittered.resize(s.width, s.height);
-  f.shading = f.extraPass ? &gbufferUnjittered : &gbufferJittered;
-  shadows.resize(s.width, s.height, static_cast<uint32_t>(s.lights.size()));
-  descriptors.bindBuffer(shared::kBindFrame, uniforms);
-  descriptors.bindBuffer(shared::kBindLights, lights);
-  sceneBuffers.bind(descriptors);
-  f.shading->bindOutputs(descriptors);
-  shadows.bindOutputs(descriptors);
-  const bool haveTlas = accel.tlas() != VK_NULL_HANDLE;
-  if (haveTlas) descriptors.bindTlas(accel.tlas());
-  f.traced = haveTlas && !lightTypes.empty();
-  f.denoising = s.renderer.denoiser.enabled && f.traced;
-  if (f.denoising) {
-    if (!denoise) denoise = std::make_unique<passes::DenoisePass>(device, descriptors);
-    denoise->resize(s.width, s.height, static_cast<uint32_t>(s.lights.size()));
-    denoise->bindOutputs(descriptors);
-  }
-  return f;
-}
-
 // After the frame's fence: timings, counters, the buffers read back, and the debug defects.
-void Renderer::Impl::finishFrame(const Scenario& s, const FrameSetup& f, FrameResult& out) {
+void Renderer::Impl::finishFrame(const Scenario& s, const passes::FrameContext& f, FrameResult& out) {
   out.passMs = timer.read();
   // debug.delayMs: a host sleep of that length after the frame, added to the pass's measured time, so a
   // cost gate sees a known, exact regression (GPU timestamps cannot see a host sleep).
@@ -232,14 +212,7 @@ void Renderer::Impl::finishFrame(const Scenario& s, const FrameSetup& f, FrameRe
   const std::string blas(toString(Pass::Blas)), tlas(toString(Pass::Tlas));
   out.counters.blasBuildMs = out.passMs.count(blas) ? out.passMs[blas] : 0.0;
   out.counters.tlasBuildMs = out.passMs.count(tlas) ? out.passMs[tlas] : 0.0;
-  readBack(s, *f.shading, f.denoising, out);
-  if (!f.traced) {
-    for (auto& l : out.lights) std::fill(l.visibility.begin(), l.visibility.end(), 0.0f);
-  }
-  // Nothing traced, nothing to filter: the denoised buffer is the (all-zero) visibility.
-  if (s.renderer.denoiser.enabled && !f.denoising) {
-    for (auto& l : out.lights) l.denoised = l.visibility;
-  }
+  readBack(s, f, out);
   blendHistory(s, out);
 }
 
@@ -258,19 +231,36 @@ void Renderer::Impl::blendHistory(const Scenario& s, FrameResult& out) {
   for (size_t i = 0; i < out.lights.size(); ++i) history[i] = out.lights[i].visibility;
 }
 
-void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuffer, bool denoised, FrameResult& out) {
-  size_t n = static_cast<size_t>(s.width) * s.height;
-  // The denoiser's output when it ran; else visibility again (fetched once either way).
-  const vk::Buffer& denoisedBuffer = denoised ? denoise->denoised() : shadows.visibility();
-  readback.fetch(device, {&gbuffer.depth(), &gbuffer.normal(), &gbuffer.motion(), &shadows.position(), &shadows.counters(),
-                          &shadows.visibility(), &shadows.hitT(), &shadows.rays(), &denoisedBuffer});
-  const float* depth = readback.view<float>(gbuffer.depth());
-  const glm::vec4* normal = readback.view<glm::vec4>(gbuffer.normal());
-  const glm::vec4* motion = readback.view<glm::vec4>(gbuffer.motion());
-  const glm::vec4* position = readback.view<glm::vec4>(shadows.position());
+// The buffers the graph's passes produced, by slot name. A frame the shadow pass did not run (no TLAS
+// or no light) reads as the shadow pass writes a pixel without a surface: V 0, no blocker, no rays.
+void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, FrameResult& out) {
+  const size_t n = static_cast<size_t>(s.width) * s.height;
+  auto produced = [&](std::string_view slot) -> const vk::Buffer* {
+    auto it = f.outputs.find(slot);
+    return it == f.outputs.end() ? nullptr : it->second;
+  };
+  const vk::Buffer* depthBuffer = produced("depth");
+  const vk::Buffer* normalBuffer = produced("normal");
+  const vk::Buffer* motionBuffer = produced("motion");
+  if (!depthBuffer || !normalBuffer || !motionBuffer) throw RenderError("the frame graph produced no G-buffer");
+  const bool traced = f.traced();
+  const vk::Buffer* shadowBuffers[] = {produced("position"), produced("counters"), produced("visibility"), produced("hitT"), produced("rays")};
+  const vk::Buffer* denoisedBuffer = produced("denoised");
+  std::vector<const vk::Buffer*> fetched = {depthBuffer, normalBuffer, motionBuffer};
+  if (traced) {
+    for (const vk::Buffer* b : shadowBuffers) {
+      if (!b) throw RenderError("the frame graph traced shadows but produced no shadow buffers");
+      fetched.push_back(b);
+    }
+    if (denoisedBuffer) fetched.push_back(denoisedBuffer);
+  }
+  readback.fetch(device, fetched);
+  const float* depth = readback.view<float>(*depthBuffer);
+  const glm::vec4* normal = readback.view<glm::vec4>(*normalBuffer);
+  const glm::vec4* motion = readback.view<glm::vec4>(*motionBuffer);
+  const glm::vec4* position = traced ? readback.view<glm::vec4>(*shadowBuffers[0]) : nullptr;
   glm::vec2 jitter = s.jitterOfFrame(out.frame);
   bool reconstructed = s.renderer.depthMode == DepthMode::Reconstructed;
-  bool traced = accel.tlas() != VK_NULL_HANDLE && !s.lights.empty();
   out.depth.resize(n);
   out.normal.resize(n);
   out.motion.resize(n);
@@ -284,30 +274,35 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::GBufferPass& gbuf
     out.depth[p] = reconstructed && normal[p].w > 0.0f ? depth[p] + motion[p].z * jitter.x + motion[p].w * jitter.y : depth[p];
     out.position[p] = traced ? glm::vec3(position[p]) : glm::vec3(0.0f);
   }
-  const uint32_t* counters = readback.view<uint32_t>(shadows.counters());
   for (size_t i = 0; i < s.lights.size(); ++i) {
     LightBuffers lb;
-    const float* v = readback.view<float>(shadows.visibility()) + i * n;
-    const float* h = readback.view<float>(shadows.hitT()) + i * n;
-    const float* r = readback.view<float>(shadows.rays()) + i * n;
-    lb.visibility.assign(v, v + n);
-    lb.hitT.assign(h, h + n);
-    lb.rays.assign(r, r + n);
-    if (denoised) {
-      const float* d = readback.view<float>(denoisedBuffer) + i * n;
-      lb.denoised.assign(d, d + n);
-    }
-    out.lights.push_back(std::move(lb));
     LightCounters c;
     if (traced) {
-      const uint32_t* k = counters + i * shared::kCounterCount;
+      const float* v = readback.view<float>(*shadowBuffers[2]) + i * n;
+      const float* h = readback.view<float>(*shadowBuffers[3]) + i * n;
+      const float* r = readback.view<float>(*shadowBuffers[4]) + i * n;
+      lb.visibility.assign(v, v + n);
+      lb.hitT.assign(h, h + n);
+      lb.rays.assign(r, r + n);
+      const uint32_t* k = readback.view<uint32_t>(*shadowBuffers[1]) + i * shared::kCounterCount;
       c.raysTraced = k[shared::kCounterRaysTraced];
       c.skippedFacesAway = k[shared::kCounterSkipFacesAway];
       c.skippedOutOfRange = k[shared::kCounterSkipOutOfRange];
       c.skippedOutsideCone = k[shared::kCounterSkipOutsideCone];
       c.samplesBelowHorizon = k[shared::kCounterSamplesBelowHorizon];
       c.raysRetraced = k[shared::kCounterRaysRetraced];
+    } else {
+      lb.visibility.assign(n, 0.0f);
+      lb.hitT.assign(n, shared::kNoBlocker);
+      lb.rays.assign(n, 0.0f);
     }
+    if (denoisedBuffer && traced) {
+      const float* d = readback.view<float>(*denoisedBuffer) + i * n;
+      lb.denoised.assign(d, d + n);
+    } else if (s.renderer.denoiser.enabled) {
+      lb.denoised = lb.visibility;  // nothing traced, nothing to filter
+    }
+    out.lights.push_back(std::move(lb));
     out.counters.raysTraced += c.raysTraced;
     out.counters.lights.push_back(c);
   }

@@ -1,22 +1,25 @@
-// The frame graph as data: every input a pass declares is an output of the frame set-up or of a pass
-// that runs before it, under the same binding.
-#include "passes/accel/accel_pass.h"
+// The frame graph as data, from the list render() drives (passes/frame_graph.cpp): every input a pass
+// declares is an output of the frame set-up or of a pass that runs before it, under the same binding;
+// and every pass the timer knows is timed by exactly one entry of the graph.
 #include "passes/accel/scene_buffers.h"
-#include "passes/denoise/denoise_pass.h"
-#include "passes/gbuffer/gbuffer_pass.h"
-#include "passes/shadows/shadow_pass.h"
+#include "passes/frame_pass.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 namespace sb::passes {
 namespace {
 
 TEST(FrameGraph, EveryInputIsProducedEarlier) {
-  const std::vector<std::pair<std::string, const SlotTable*>> order = {
-      {"frame", &frameInputs()},   {"scene", &SceneBuffers::slots()}, {"accel", &AccelPass::slots()},
-      {"gbuffer", &GBufferPass::slots()}, {"shadows", &ShadowPass::slots()}, {"denoise", &DenoisePass::slots()}};
+  std::vector<std::pair<std::string, const SlotTable*>> order = {{"frame", &frameInputs()}, {"scene", &SceneBuffers::slots()}};
+  Submission last = Submission::AccelerationStructures;
+  for (const GraphEntry& e : frameGraph()) {
+    EXPECT_GE(e.submission, last) << e.name << " is listed after a pass of a later submission";
+    last = e.submission;
+    order.emplace_back(std::string(e.name), &e.slots());
+  }
   std::map<std::string, uint32_t> produced;  // name -> binding
   for (const auto& [pass, table] : order) {
     for (const Slot& s : *table) {
@@ -29,8 +32,26 @@ TEST(FrameGraph, EveryInputIsProducedEarlier) {
       if (s.use == SlotUse::Output) produced[s.name] = s.binding;
     }
   }
-  EXPECT_TRUE(produced.count("visibility"));
-  EXPECT_TRUE(produced.count("denoised"));
+  // What the renderer reads back into FrameResult.
+  for (const char* name : {"depth", "normal", "motion", "position", "visibility", "hitT", "rays", "counters", "denoised"}) {
+    EXPECT_TRUE(produced.count(name)) << name;
+  }
+}
+
+TEST(FrameGraph, EveryTimedPassIsOneEntrysAndNoUntimedOneIs) {
+  std::map<Pass, std::string> timedBy;
+  std::set<std::string_view> names;
+  for (const GraphEntry& e : frameGraph()) {
+    EXPECT_TRUE(names.insert(e.name).second) << "two entries named " << e.name;
+    for (Pass p : e.timedAs) {
+      EXPECT_TRUE(untimedReason(p).empty()) << e.name << " is timed as " << toString(p) << ", which the vocabulary says no frame times";
+      EXPECT_TRUE(timedBy.emplace(p, std::string(e.name)).second) << toString(p) << " is timed by " << timedBy[p] << " and " << e.name;
+    }
+  }
+  for (const auto& [name, p] : passTable()) {
+    if (!untimedReason(p).empty()) continue;
+    EXPECT_TRUE(timedBy.count(p)) << name << " is a timed pass that no entry of the graph times";
+  }
 }
 
 }  // namespace

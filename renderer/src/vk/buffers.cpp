@@ -87,7 +87,7 @@ void upload(const Device& device, Buffer& dst, const void* src, size_t bytes, si
   device.submitAndWait(cmd);  // waits, so the staging buffer may go
 }
 
-void Readback::fetch(const Device& device, std::initializer_list<const Buffer*> buffers) {
+void Readback::fetch(const Device& device, std::span<const Buffer* const> buffers) {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   for (const Buffer* b : buffers) {
     if (b->mapped()) continue;

@@ -7,7 +7,7 @@
 #include "vk/device.h"
 
 #include <cstring>
-#include <initializer_list>
+#include <span>
 #include <vector>
 
 namespace sb::vk {
@@ -66,7 +66,7 @@ void upload(const Device& device, Buffer& dst, const void* src, size_t bytes, si
 // Its staging buffers are kept, grown when an output grows.
 class Readback {
  public:
-  void fetch(const Device& device, std::initializer_list<const Buffer*> buffers);
+  void fetch(const Device& device, std::span<const Buffer* const> buffers);
   template <class T>
   const T* view(const Buffer& buffer) const {
     return static_cast<const T*>(bytes(buffer));

@@ -11,10 +11,13 @@ const SlotTable& AccelPass::slots() {
   return t;
 }
 
-void AccelPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuffers& buffers,
-                       const FrameGeometry& geometry, bool rebuilt, FrameCounters& counters) {
+void AccelPass::record(VkCommandBuffer cmd, FrameContext& frame) {
+  const SceneBuffers& buffers = frame.sceneBuffers;
+  const FrameGeometry& geometry = frame.geometry;
+  vk::PassTimer& timer = frame.timer;
+  FrameCounters& counters = frame.counters;
   const auto& ranges = buffers.meshes();
-  if (rebuilt) {
+  if (frame.rebuilt) {
     mBlas.clear();
     for (const MeshRange& r : ranges) {
       vk::BlasGeometry g;
@@ -74,6 +77,10 @@ void AccelPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuf
   }
   counters.tlasBytes = mTlas.bytes();
   counters.scratchBytes += mTlas.scratchBytes();
+  // Bound now, while no recorded command buffer uses the set (this one does not bind it): the Frame
+  // submission's passes trace against it.
+  frame.tlas = mTlas.handle();
+  frame.descriptors.bindTlas(frame.tlas);
 }
 
 }  // namespace sb::passes

@@ -32,12 +32,21 @@ void DenoisePass::resize(uint32_t width, uint32_t height, uint32_t lights) {
   mDenoised = vk::Buffer(mDevice, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 }
 
-void DenoisePass::bindOutputs(vk::FrameDescriptors& d) const {
-  d.bindBuffer(shared::kBindDenoiseScratch, mScratch);
-  d.bindBuffer(shared::kBindDenoised, mDenoised);
+void DenoisePass::prepare(FrameContext& frame) {
+  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lightTypes.size()));
+  frame.descriptors.bindBuffer(shared::kBindDenoiseScratch, mScratch);
+  frame.descriptors.bindBuffer(shared::kBindDenoised, mDenoised);
 }
 
-void DenoisePass::record(VkCommandBuffer cmd, vk::PassTimer& timer, uint32_t lights) {
+const vk::Buffer* DenoisePass::output(std::string_view slot) const {
+  if (slot == "denoise_scratch") return &mScratch;
+  if (slot == "denoised") return &mDenoised;
+  return nullptr;
+}
+
+void DenoisePass::record(VkCommandBuffer cmd, FrameContext& frame) {
+  vk::PassTimer& timer = frame.timer;
+  const uint32_t lights = static_cast<uint32_t>(frame.lightTypes.size());
   timer.begin(cmd, Pass::Denoise);
   // The shadow pass's outputs are written before this reads them.
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

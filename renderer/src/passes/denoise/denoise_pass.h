@@ -3,7 +3,7 @@
 // a scratch plane and one along y into `denoised`, reading the shadow pass's visibility, hitT and
 // rays, the shading normals and positions, and the lights. Runs when renderer.denoiser.enabled; timed
 // as "denoise". Validated by tests/test_denoise.cpp.
-#include "passes/pass.h"
+#include "passes/frame_pass.h"
 #include "vk/buffers.h"
 #include "vk/descriptors.h"
 #include "vk/pipeline.h"
@@ -11,19 +11,21 @@
 
 namespace sb::passes {
 
-class DenoisePass {
+class DenoisePass final : public FramePass {
  public:
   DenoisePass(const vk::Device& device, const vk::FrameDescriptors& descriptors);
 
-  void resize(uint32_t width, uint32_t height, uint32_t lights);
-  void bindOutputs(vk::FrameDescriptors& descriptors) const;
-  void record(VkCommandBuffer cmd, vk::PassTimer& timer, uint32_t lights);
-
-  const vk::Buffer& denoised() const { return mDenoised; }
+  void prepare(FrameContext& frame) override;
+  void record(VkCommandBuffer cmd, FrameContext& frame) override;
+  const vk::Buffer* output(std::string_view slot) const override;
 
   static const SlotTable& slots();
+  // Nothing traced, nothing to filter: the renderer then gives the (all-zero) visibility as denoised.
+  static bool runs(const FrameContext& frame) { return frame.scenario.renderer.denoiser.enabled && frame.traced(); }
+  static std::unique_ptr<FramePass> make(const PassDeps& deps) { return std::make_unique<DenoisePass>(deps.device, deps.descriptors); }
 
  private:
+  void resize(uint32_t width, uint32_t height, uint32_t lights);
   const vk::Device& mDevice;
   const vk::FrameDescriptors& mDescriptors;
   vk::ComputePipeline mPipeline;

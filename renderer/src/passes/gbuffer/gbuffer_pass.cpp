@@ -31,6 +31,28 @@ GBufferPass::GBufferPass(const vk::Device& device, const vk::FrameDescriptors& d
   mPipeline = std::make_unique<vk::GraphicsPipeline>(device, descriptors.layout(), d);
 }
 
+std::unique_ptr<FramePass> GBufferPass::makeJittered(const PassDeps& deps) {
+  return std::make_unique<GBufferPass>(deps.device, deps.descriptors, Pass::Gbuffer, shared::kCameraJittered);
+}
+
+std::unique_ptr<FramePass> GBufferPass::makeUnjittered(const PassDeps& deps) {
+  return std::make_unique<GBufferPass>(deps.device, deps.descriptors, Pass::GbufferUnjittered, shared::kCameraUnjittered);
+}
+
+void GBufferPass::prepare(FrameContext& frame) {
+  resize(frame.scenario.width, frame.scenario.height);
+  frame.descriptors.bindBuffer(shared::kBindDepth, mDepthOut);
+  frame.descriptors.bindBuffer(shared::kBindNormal, mNormalOut);
+  frame.descriptors.bindBuffer(shared::kBindMotion, mMotionOut);
+}
+
+const vk::Buffer* GBufferPass::output(std::string_view slot) const {
+  if (slot == "depth") return &mDepthOut;
+  if (slot == "normal") return &mNormalOut;
+  if (slot == "motion") return &mMotionOut;
+  return nullptr;
+}
+
 void GBufferPass::resize(uint32_t width, uint32_t height) {
   if (width == mWidth && height == mHeight) return;
   mWidth = width;
@@ -47,7 +69,9 @@ void GBufferPass::resize(uint32_t width, uint32_t height) {
   mMotionOut = vk::Buffer(mDevice, pixels * sizeof(glm::vec4), usage);
 }
 
-void GBufferPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuffers& scene) {
+void GBufferPass::record(VkCommandBuffer cmd, FrameContext& frame) {
+  vk::PassTimer& timer = frame.timer;
+  const SceneBuffers& scene = frame.sceneBuffers;
   timer.begin(cmd, mPass);
   vk::transition(cmd, mDepth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, mNormal, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
@@ -114,11 +138,4 @@ void GBufferPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneB
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
   timer.end(cmd, mPass);
 }
-
-void GBufferPass::bindOutputs(vk::FrameDescriptors& d) const {
-  d.bindBuffer(shared::kBindDepth, mDepthOut);
-  d.bindBuffer(shared::kBindNormal, mNormalOut);
-  d.bindBuffer(shared::kBindMotion, mMotionOut);
-}
-
 }  // namespace sb::passes

@@ -7,6 +7,7 @@
 // depth, as in the talk). Does not: MSAA, or shade anything.
 // Validated by the depth-mode test (tests/test_depth_modes.cpp).
 #include "passes/accel/scene_buffers.h"
+#include "passes/frame_pass.h"
 #include "vk/buffers.h"
 #include "vk/descriptors.h"
 #include "vk/pipeline.h"
@@ -17,23 +18,26 @@
 
 namespace sb::passes {
 
-class GBufferPass {
+// Two entries of the frame graph: the raster's G-buffer (jittered camera), and the talk's fix 1, an extra
+// non-jittered one (depth_mode: unjittered) whose outputs replace the first's as what the shadow rays read.
+class GBufferPass final : public FramePass {
  public:
   // `pass` is what the timer calls it (gbuffer or gbuffer_unjittered); `camera` is shared::kCamera*.
   GBufferPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, Pass pass, uint32_t camera);
 
-  void resize(uint32_t width, uint32_t height);
-  void record(VkCommandBuffer cmd, vk::PassTimer& timer, const SceneBuffers& scene);
-  // Points the frame's depth/normal/motion bindings at this pass's outputs.
-  void bindOutputs(vk::FrameDescriptors& descriptors) const;
-
-  const vk::Buffer& depth() const { return mDepthOut; }    // float per pixel
-  const vk::Buffer& normal() const { return mNormalOut; }  // vec4: normal, coverage
-  const vk::Buffer& motion() const { return mMotionOut; }  // vec4: motion.xy, ddx, ddy of depth
+  // Sizes the outputs and points the frame's depth/normal/motion bindings at them.
+  void prepare(FrameContext& frame) override;
+  void record(VkCommandBuffer cmd, FrameContext& frame) override;
+  // depth: float per pixel; normal: vec4 normal, coverage; motion: vec4 motion.xy, ddx, ddy of depth.
+  const vk::Buffer* output(std::string_view slot) const override;
 
   static const SlotTable& slots();
-
+  static bool runsJittered(const FrameContext&) { return true; }
+  static bool runsUnjittered(const FrameContext& frame) { return frame.scenario.renderer.depthMode == DepthMode::Unjittered; }
+  static std::unique_ptr<FramePass> makeJittered(const PassDeps& deps);
+  static std::unique_ptr<FramePass> makeUnjittered(const PassDeps& deps);
  private:
+  void resize(uint32_t width, uint32_t height);
   const vk::Device& mDevice;
   const vk::FrameDescriptors& mDescriptors;
   Pass mPass;

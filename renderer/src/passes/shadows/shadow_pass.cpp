@@ -73,13 +73,25 @@ void ShadowPass::resize(uint32_t width, uint32_t height, uint32_t lights) {
   mCounters = vk::Buffer(mDevice, lights * shared::kCounterCount * sizeof(uint32_t), u);
 }
 
-void ShadowPass::bindOutputs(vk::FrameDescriptors& d) const {
+void ShadowPass::prepare(FrameContext& frame) {
+  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lightTypes.size()));
+  vk::FrameDescriptors& d = frame.descriptors;
   d.bindBuffer(shared::kBindPosition, mPosition);
   d.bindBuffer(shared::kBindVisibility, mVisibility);
   d.bindBuffer(shared::kBindHitT, mHitT);
   d.bindBuffer(shared::kBindRays, mRays);
   d.bindBuffer(shared::kBindPhase1, mPhase1);
   d.bindBuffer(shared::kBindCounters, mCounters);
+}
+
+const vk::Buffer* ShadowPass::output(std::string_view slot) const {
+  if (slot == "position") return &mPosition;
+  if (slot == "visibility") return &mVisibility;
+  if (slot == "hitT") return &mHitT;
+  if (slot == "rays") return &mRays;
+  if (slot == "phase1") return &mPhase1;
+  if (slot == "counters") return &mCounters;
+  return nullptr;
 }
 
 void ShadowPass::trace(VkCommandBuffer cmd, uint32_t phase, uint32_t lightType, uint32_t light) {
@@ -96,7 +108,10 @@ void ShadowPass::trace(VkCommandBuffer cmd, uint32_t phase, uint32_t lightType, 
   mDevice.rt().cmdTraceRays(cmd, &rg, &mSbt->miss(), &mSbt->hit(), &mSbt->callable(), mWidth, mHeight, 1);
 }
 
-void ShadowPass::record(VkCommandBuffer cmd, vk::PassTimer& timer, const std::vector<uint32_t>& lightTypes, bool adaptive) {
+void ShadowPass::record(VkCommandBuffer cmd, FrameContext& frame) {
+  vk::PassTimer& timer = frame.timer;
+  const std::vector<uint32_t>& lightTypes = frame.lightTypes;
+  const bool adaptive = frame.scenario.renderer.adaptive.enabled;
   const VkPipelineBindPoint point = mTracing == ShadowTracing::RayQuery ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR;
   timer.begin(cmd, Pass::Shadows);
   vkCmdFillBuffer(cmd, mCounters.handle(), 0, VK_WHOLE_SIZE, 0);

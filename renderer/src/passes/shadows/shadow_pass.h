@@ -9,7 +9,7 @@
 // which apply the anyhit shaders' rules inline. Does not: denoise, or trace shadow maps.
 // Validated by tests/test_shadows.cpp (analytic edge, translucent layers, alpha test, adaptive, spot) and
 // tests/test_ray_query.cpp (the ray-query variant gives the pipeline's results bit for bit).
-#include "passes/pass.h"
+#include "passes/frame_pass.h"
 #include "shadowbench/renderer/renderer.h"
 #include "vk/buffers.h"
 #include "vk/descriptors.h"
@@ -21,24 +21,23 @@
 
 namespace sb::passes {
 
-class ShadowPass {
+class ShadowPass final : public FramePass {
  public:
   ShadowPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, ShadowTracing tracing);
 
-  void resize(uint32_t width, uint32_t height, uint32_t lights);
-  void bindOutputs(vk::FrameDescriptors& descriptors) const;
-  // lightTypes[i] is light i's shared::kLight* type. Phase 2 runs when `adaptive`.
-  void record(VkCommandBuffer cmd, vk::PassTimer& timer, const std::vector<uint32_t>& lightTypes, bool adaptive);
-
-  const vk::Buffer& visibility() const { return mVisibility; }
-  const vk::Buffer& hitT() const { return mHitT; }
-  const vk::Buffer& rays() const { return mRays; }
-  const vk::Buffer& position() const { return mPosition; }
-  const vk::Buffer& counters() const { return mCounters; }
+  void prepare(FrameContext& frame) override;
+  // One raygen per light, of its type (frame.lightTypes); phase 2 when renderer.adaptive.enabled.
+  void record(VkCommandBuffer cmd, FrameContext& frame) override;
+  const vk::Buffer* output(std::string_view slot) const override;
 
   static const SlotTable& slots();
+  static bool runs(const FrameContext& frame) { return frame.traced(); }
+  static std::unique_ptr<FramePass> make(const PassDeps& deps) {
+    return std::make_unique<ShadowPass>(deps.device, deps.descriptors, deps.tracing);
+  }
 
  private:
+  void resize(uint32_t width, uint32_t height, uint32_t lights);
   void trace(VkCommandBuffer cmd, uint32_t phase, uint32_t lightType, uint32_t light);
   const vk::Device& mDevice;
   const vk::FrameDescriptors& mDescriptors;
