@@ -7,6 +7,7 @@
 #include "passes/accel/scene_buffers.h"
 #include "passes/frame_pass.h"
 #include "shared/host_device.h"
+#include "shared/sampling.h"
 #include "shadowbench/scene/shadow_light.h"
 #include "vk/descriptors.h"
 #include "vk/device.h"

@@ -3,6 +3,8 @@
 // and every pass the timer knows is timed by exactly one entry of the graph.
 #include "passes/accel/scene_buffers.h"
 #include "passes/frame_pass.h"
+#include "shared/sampling.h"
+#include "test_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -52,6 +54,33 @@ TEST(FrameGraph, EveryTimedPassIsOneEntrysAndNoUntimedOneIs) {
     if (!untimedReason(p).empty()) continue;
     EXPECT_TRUE(timedBy.count(p)) << name << " is a timed pass that no entry of the graph times";
   }
+}
+
+// The shadow and denoise entries run only where there is something to trace: an empty scene after a
+// traced one (the previous scenario's TLAS still alive) reads as pixels without a surface, and the
+// denoised buffer is that visibility.
+TEST(FrameGraph, AFrameWithNothingToTraceRunsNoShadowPass) {
+  using test::Json;
+  Json sun = Json::array({Json{{"type", "directional"}, {"direction", {0.3, -1, 0.2}}, {"angular_diameter_deg", 2}}});
+  Scenario s = test::scenario("straight_edge_blocker", Json::object(), sun, {{"renderer", {{"denoiser", {{"enabled", true}}}}}});
+  FrameResult traced = test::renderer().renderFrame(s, buildScene(s), 0);
+  ASSERT_GT(traced.counters.raysTraced, 0u);
+  ASSERT_TRUE(traced.passMs.count("shadows"));
+  FrameResult empty = test::renderer().renderFrame(s, Scene{}, 0);
+  EXPECT_EQ(empty.counters.raysTraced, 0u);
+  EXPECT_FALSE(empty.passMs.count("shadows"));
+  EXPECT_FALSE(empty.passMs.count("denoise"));
+  EXPECT_FALSE(empty.passMs.count("tlas"));
+  EXPECT_TRUE(empty.passMs.count("gbuffer"));
+  ASSERT_EQ(empty.lights.size(), 1u);
+  for (size_t p = 0; p < empty.coverage.size(); ++p) {
+    ASSERT_EQ(empty.coverage[p], 0.0f) << p;
+    ASSERT_EQ(empty.lights[0].visibility[p], 0.0f) << p;
+    ASSERT_EQ(empty.lights[0].hitT[p], shared::kNoBlocker) << p;
+    ASSERT_EQ(empty.lights[0].rays[p], 0.0f) << p;
+    ASSERT_EQ(empty.lights[0].denoised[p], 0.0f) << p;
+  }
+  test::expectNoValidationMessages();
 }
 
 }  // namespace
