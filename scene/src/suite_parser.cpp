@@ -374,8 +374,11 @@ void checkControlGates(ParseContext& c, const Node& set, const Node& patched, co
     const MetricInfo* info = findMetric(g.metric);
     // A gate the scenario itself cannot measure is reported there.
     if (!judged || !info || unmeasured(scenario, sc, *info, g.buffer, g.region, g.light)) continue;
+    if (!g.pass.empty() && untimedPass(scenario, sc, g.pass)) continue;
     if (auto u = unmeasured(patched, *ctl.scenario, *info, g.buffer, g.region, g.light))
       c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + u->why);
+    else if (auto why = g.pass.empty() ? std::nullopt : untimedPass(patched, *ctl.scenario, g.pass))
+      c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + *why);
   }
 }
 
