@@ -170,6 +170,37 @@ void BM_EmbreePacket16(benchmark::State& state) {
   report(state, f, seconds, "Embree rtcOccluded16, 1 thread", f.embree->blockedInPackets());
 }
 
+// Acceleration structures, timed by the GPU timestamps of the "blas" and "tlas" passes. rebuild 1: a
+// new scene every iteration (the same meshes, new objects), so the renderer uploads it and builds every
+// BLAS anew, then the TLAS; rebuild 0: the same scene, so only the TLAS is built, as every frame does.
+// Args: ground cells per side (0: Sponza), rebuild.
+void BM_AccelBuild(benchmark::State& state) {
+  const bool rebuild = state.range(1) != 0;
+  Scenario s = benchScenario(static_cast<int>(state.range(0)), 64, false);
+  Scene scene = buildScene(s);
+  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
+  double seconds = 0.0;
+  FrameCounters counters;
+  for (auto _ : state) {
+    if (rebuild) {
+      state.PauseTiming();
+      scene = buildScene(s);
+      state.ResumeTiming();
+    }
+    FrameResult f = renderer().renderFrame(s, scene, 0);
+    const double ms = f.passMs["blas"] + f.passMs["tlas"];
+    if (rebuild && f.counters.blasBuilt == 0) state.SkipWithError("a new scene built no BLAS");
+    state.SetIterationTime(ms * 1e-3);
+    seconds += ms * 1e-3;
+    counters = f.counters;
+  }
+  state.counters["triangles"] = static_cast<double>(counters.triangles);
+  state.counters["blas_built"] = static_cast<double>(counters.blasBuilt);
+  state.counters["as_MB"] = static_cast<double>(counters.blasBytes + counters.tlasBytes) / 1e6;
+  if (rebuild) state.counters["Mtriangles/s"] = seconds > 0 ? static_cast<double>(counters.triangles) * state.iterations() / seconds * 1e-6 : 0.0;
+  state.SetLabel(rebuild ? "BLAS + TLAS" : "TLAS only");
+}
+
 // The same grid for the three: scene (ground cells per side: 2k and 131k triangles, plus 16 posts; 0:
 // Sponza), resolution, opaque or alpha-tested.
 void grid(benchmark::internal::Benchmark* b) {
@@ -179,7 +210,7 @@ void grid(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_ShadowPass)->Apply(grid)->Iterations(20);  // frames are short (1-10 ms on lavapipe): enough for a stable mean
 BENCHMARK(BM_EmbreeOneRay)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_EmbreePacket16)->Apply(grid)->Iterations(10);
-
+BENCHMARK(BM_AccelBuild)->ArgNames({"cells", "rebuild"})->ArgsProduct({{32, 256, 0}, {0, 1}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(8);
 }  // namespace
 }  // namespace sb
 
