@@ -123,8 +123,11 @@ ChannelImage frameChannels(const FrameResult& f) {
   addVectorChannels(img, VectorChannel::Normal, f.normal);
   // Where the shadow rays started (before the offset): matched mode's reference starts there too.
   addVectorChannels(img, VectorChannel::Position, f.position);
-  std::vector<float>& mx = img.add(channelName(VectorChannel::Motion, 0));
-  std::vector<float>& my = img.add(channelName(VectorChannel::Motion, 1));
+  // Both added before either is held: add() may move the channels it already holds.
+  img.add(channelName(VectorChannel::Motion, 0));
+  img.add(channelName(VectorChannel::Motion, 1));
+  std::vector<float>& mx = img.at(channelName(VectorChannel::Motion, 0));
+  std::vector<float>& my = img.at(channelName(VectorChannel::Motion, 1));
   for (size_t p = 0; p < f.motion.size(); ++p) {
     mx[p] = f.motion[p].x;
     my[p] = f.motion[p].y;

@@ -23,7 +23,8 @@ struct ChannelImage {
   ChannelImage(uint32_t w, uint32_t h) : width(w), height(h) {}
 
   size_t pixelCount() const { return static_cast<size_t>(width) * height; }
-  // Adds a channel filled with `value` and returns it; a name already present is replaced.
+  // Adds a channel filled with `value` and returns it; a name already present is replaced. The
+  // reference lasts until the next add(), which may move the channels (their data() stays put).
   std::vector<float>& add(const std::string& name, float value = 0.0f);
   const std::vector<float>* find(std::string_view name) const;
   // Throws std::out_of_range naming the channel when absent.
