@@ -6,6 +6,7 @@ add_executable(shadowbench
   validate_command.cpp
   reference_command.cpp
   render_command.cpp
+  debug_composite.cpp
   devices_command.cpp
   bless_command.cpp
   run_command.cpp

@@ -10,61 +10,60 @@
 
 namespace sb::cli {
 
+VulkanEngine::VulkanEngine(const EngineOptions& o) : mRenderer(RendererOptions{o.device, false}) {}
+
+EngineDevice VulkanEngine::device() const {
+  const DeviceInfo& d = mRenderer.device();
+  return {d.name, d.driverName, d.driverVersion, d.mesaVersion};
+}
+
+std::string VulkanEngine::validationSummary() const {
+  const ValidationCounts v = mRenderer.validation();
+  if (!v.enabled) return {};
+  std::string s = "validation layer: " + std::to_string(v.errors) + " errors, " + std::to_string(v.warnings) + " warnings";
+  for (const std::string& m : v.messages) s += "\n  " + m;
+  return s;
+}
+
+void VulkanEngine::begin(const Scenario& scenario, const Scene& scene) {
+  mScenario = &scenario;
+  mScene = &scene;
+}
+
+std::map<std::string, double> VulkanEngine::renderForTiming(uint32_t frame) {
+  return mRenderer.renderFrame(*mScenario, *mScene, frame).passMs;
+}
+
+RenderedFrame VulkanEngine::render(uint32_t frame) {
+  FrameResult f = mRenderer.renderFrame(*mScenario, *mScene, frame);
+  RenderedFrame out;
+  out.buffers = frameChannels(f);
+  out.passMs = f.passMs;
+  const FrameCounters& c = f.counters;
+  out.counters["rays_cast"] = static_cast<double>(c.raysTraced);
+  out.counters["as_build_ms"] = c.blasBuildMs + c.tlasBuildMs;
+  out.counters["as_bytes"] = static_cast<double>(c.blasBytes + c.tlasBytes);
+  out.counters["blas_bytes"] = static_cast<double>(c.blasBytes);
+  out.counters["tlas_bytes"] = static_cast<double>(c.tlasBytes);
+  out.counters["scratch_bytes"] = static_cast<double>(c.scratchBytes);
+  out.counters["triangles"] = static_cast<double>(c.triangles);
+  out.counters["blas_built"] = static_cast<double>(c.blasBuilt);
+  out.counters["blas_refit"] = static_cast<double>(c.blasRefit);
+  uint64_t retraced = 0;
+  for (const LightCounters& l : c.lights) retraced += l.raysRetraced;
+  out.counters["rays_retraced"] = static_cast<double>(retraced);
+  for (size_t i = 0; i < c.lights.size(); ++i) {
+    const std::string light = ".light" + std::to_string(i);
+    out.counters["rays_cast" + light] = static_cast<double>(c.lights[i].raysTraced);
+    out.counters["samples_below_horizon" + light] = static_cast<double>(c.lights[i].samplesBelowHorizon);
+    const uint64_t skipped[] = {c.lights[i].skippedFacesAway, c.lights[i].skippedOutOfRange, c.lights[i].skippedOutsideCone};
+    for (size_t r = 0; r < std::size(kSkipReasons); ++r)
+      out.counters[skipCounterName(kSkipReasons[r].name, i)] = static_cast<double>(skipped[r]);
+  }
+  return out;
+}
+
 namespace {
-
-class VulkanEngine : public RendererEngine {
- public:
-  explicit VulkanEngine(const EngineOptions& o) : mRenderer(RendererOptions{o.device, false}) {}
-
-  EngineDevice device() const override {
-    const DeviceInfo& d = mRenderer.device();
-    return {d.name, d.driverName, d.driverVersion, d.mesaVersion};
-  }
-
-  std::string validationSummary() const override {
-    const ValidationCounts v = mRenderer.validation();
-    if (!v.enabled) return {};
-    std::string s = "validation layer: " + std::to_string(v.errors) + " errors, " + std::to_string(v.warnings) + " warnings";
-    for (const std::string& m : v.messages) s += "\n  " + m;
-    return s;
-  }
-
-  void begin(const Scenario& scenario, const Scene& scene) override {
-    mScenario = &scenario;
-    mScene = &scene;
-  }
-
-  std::map<std::string, double> renderForTiming(uint32_t frame) override {
-    return mRenderer.renderFrame(*mScenario, *mScene, frame).passMs;
-  }
-
-  RenderedFrame render(uint32_t frame) override {
-    FrameResult f = mRenderer.renderFrame(*mScenario, *mScene, frame);
-    RenderedFrame out;
-    out.buffers = frameChannels(f);
-    out.passMs = f.passMs;
-    const FrameCounters& c = f.counters;
-    out.counters["rays_cast"] = static_cast<double>(c.raysTraced);
-    out.counters["as_build_ms"] = c.blasBuildMs + c.tlasBuildMs;
-    out.counters["as_bytes"] = static_cast<double>(c.blasBytes + c.tlasBytes);
-    out.counters["blas_built"] = static_cast<double>(c.blasBuilt);
-    out.counters["blas_refit"] = static_cast<double>(c.blasRefit);
-    uint64_t retraced = 0;
-    for (const LightCounters& l : c.lights) retraced += l.raysRetraced;
-    out.counters["rays_retraced"] = static_cast<double>(retraced);
-    for (size_t i = 0; i < c.lights.size(); ++i) {
-      const uint64_t skipped[] = {c.lights[i].skippedFacesAway, c.lights[i].skippedOutOfRange, c.lights[i].skippedOutsideCone};
-      for (size_t r = 0; r < std::size(kSkipReasons); ++r)
-        out.counters[skipCounterName(kSkipReasons[r].name, i)] = static_cast<double>(skipped[r]);
-    }
-    return out;
-  }
-
- private:
-  Renderer mRenderer;
-  const Scenario* mScenario = nullptr;
-  const Scene* mScene = nullptr;
-};
 
 // Independent mode renders (or finds in the cache) all of a scenario's reference frames on first use,
 // then hands out one frame at a time from the cached EXRs. Matched mode renders (or finds) one frame at

@@ -1,12 +1,14 @@
 // `shadowbench render SUITE --scenario NAME --out DIR`: renders a scenario's warm-up frames, then its
-// frames, writing one multi-channel EXR and one debug-composite PNG per frame and timings.json.
+// frames, on the harness's frame loop, writing one multi-channel EXR and one debug-composite PNG per
+// frame and timings.json.
 #include "commands.h"
+#include "debug_composite.h"
 #include "engine_factory.h"
 #include "suite_input.h"
 
+#include "shadowbench/harness/frame_loop.h"
 #include "shadowbench/harness/statistics.h"
 #include "shadowbench/image/channel_image.h"
-#include "shadowbench/renderer/composite.h"
 #include "shadowbench/renderer/renderer.h"
 #include "shadowbench/scene/build_scene.h"
 #include "shadowbench/scene/suite_parser.h"
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -50,86 +53,114 @@ const Scenario* findScenario(const Suite& suite, const RenderOptions& o) {
   return nullptr;
 }
 
-// What timings.json sums over the frames.
+// What timings.json sums over the frames, from the counters the engine gives (VulkanEngine).
 struct RenderTally {
   std::map<std::string, std::vector<double>> passSamples;
-  uint64_t rays = 0, refits = 0, rebuilds = 0;
-  std::vector<LightCounters> lights;
-  FrameCounters first, last;  // first: the frame that built every BLAS into fresh memory
+  double rays = 0, refits = 0, rebuilds = 0;
+  struct PerLight {
+    double raysTraced = 0, facesAway = 0, outOfRange = 0, outsideCone = 0, belowHorizon = 0;
+  };
+  std::vector<PerLight> lights;
+  std::vector<RenderedFrame> raysOnly;  // each frame's rays.<i> channels: rays per casting pixel
+  std::map<std::string, double> first, last;  // first: the frame that built every BLAS into fresh memory
+  std::map<std::string, double> firstPassMs;
 
-  void add(const FrameResult& f) {
-    refits += f.counters.blasRefit;
-    rebuilds += f.counters.blasBuilt;
+  static double get(const std::map<std::string, double>& m, const std::string& key) {
+    auto it = m.find(key);
+    return it == m.end() ? 0.0 : it->second;
+  }
+
+  void add(const RenderedFrame& f) {
+    const auto& c = f.counters;
+    refits += get(c, "blas_refit");
+    rebuilds += get(c, "blas_built");
+    rays += get(c, "rays_cast");
     for (const auto& [pass, ms] : f.passMs) passSamples[pass].push_back(ms);
-    rays += f.counters.raysTraced;
-    lights.resize(std::max(lights.size(), f.counters.lights.size()));
-    for (size_t i = 0; i < f.counters.lights.size(); ++i) {
-      lights[i].raysTraced += f.counters.lights[i].raysTraced;
-      lights[i].skippedFacesAway += f.counters.lights[i].skippedFacesAway;
-      lights[i].skippedOutOfRange += f.counters.lights[i].skippedOutOfRange;
-      lights[i].skippedOutsideCone += f.counters.lights[i].skippedOutsideCone;
-      lights[i].samplesBelowHorizon += f.counters.lights[i].samplesBelowHorizon;
+    RenderedFrame r;
+    r.buffers = ChannelImage(f.buffers.width, f.buffers.height);
+    for (size_t i = 0; i < lights.size(); ++i) {
+      const std::string light = ".light" + std::to_string(i);
+      lights[i].raysTraced += get(c, "rays_cast" + light);
+      lights[i].facesAway += get(c, skipCounterName("faces_away", i));
+      lights[i].outOfRange += get(c, skipCounterName("out_of_range", i));
+      lights[i].outsideCone += get(c, skipCounterName("outside_cone", i));
+      lights[i].belowHorizon += get(c, "samples_below_horizon" + light);
+      if (const std::vector<float>* channel = f.buffers.find(channelName(LightChannel::Rays, i)))
+        r.buffers.add(channelName(LightChannel::Rays, i)) = *channel;
     }
-    last = f.counters;
+    raysOnly.push_back(std::move(r));
+    last = c;
   }
 };
 
+// Counts are whole numbers; the engine's counters are doubles.
+uint64_t count(double v) { return static_cast<uint64_t>(std::llround(v)); }
+
 nlohmann::ordered_json timingsJson(const Scenario& scenario, uint32_t frames, const RenderTally& t, const DeviceInfo& device) {
+  using T = RenderTally;
   nlohmann::ordered_json passes = nlohmann::ordered_json::object();
   for (const auto& [pass, v] : t.passSamples) passes[pass] = {{"median_ms", median(v)}, {"samples_ms", v}};
   nlohmann::ordered_json perLight = nlohmann::ordered_json::array();
-  for (const LightCounters& c : t.lights) {
-    perLight.push_back({{"rays_traced", c.raysTraced},
-                        {"skipped_faces_away", c.skippedFacesAway},
-                        {"skipped_out_of_range", c.skippedOutOfRange},
-                        {"skipped_outside_cone", c.skippedOutsideCone},
-                        {"samples_below_horizon", c.samplesBelowHorizon}});
+  for (const T::PerLight& c : t.lights) {
+    perLight.push_back({{"rays_traced", count(c.raysTraced)},
+                        {"skipped_faces_away", count(c.facesAway)},
+                        {"skipped_out_of_range", count(c.outOfRange)},
+                        {"skipped_outside_cone", count(c.outsideCone)},
+                        {"samples_below_horizon", count(c.belowHorizon)}});
   }
-  double pixels = static_cast<double>(scenario.width) * scenario.height * std::max(frames, 1u);
+  std::vector<const RenderedFrame*> rayFrames;
+  for (const RenderedFrame& f : t.raysOnly) rayFrames.push_back(&f);
+  // The metric's rays_per_pixel (docs/metrics.md): per lit, facing pixel, pooled over the frames.
+  const std::optional<double> rpp = raysPerCastingPixel(rayFrames, scenario.lights.size());
   nlohmann::ordered_json counters = {
       {"frames", frames},
-      {"rays_traced", t.rays},
-      {"rays_per_pixel", t.rays / pixels},
+      {"rays_traced", count(t.rays)},
+      {"rays_per_pixel", rpp ? nlohmann::ordered_json(*rpp) : nlohmann::ordered_json(nullptr)},
       {"lights", perLight},
-      {"first_build", {{"blas_ms", t.first.blasBuildMs}, {"tlas_ms", t.first.tlasBuildMs}, {"blas_built", t.first.blasBuilt}}},
-      {"blas_refits", t.refits},
-      {"blas_rebuilds", t.rebuilds},
-      {"blas_bytes", t.last.blasBytes},
-      {"tlas_bytes", t.last.tlasBytes},
-      {"scratch_bytes", t.last.scratchBytes},
-      {"triangles", t.last.triangles}};
+      {"first_build", {{"blas_ms", T::get(t.firstPassMs, "blas")}, {"tlas_ms", T::get(t.firstPassMs, "tlas")}, {"blas_built", count(T::get(t.first, "blas_built"))}}},
+      {"blas_refits", count(t.refits)},
+      {"blas_rebuilds", count(t.rebuilds)},
+      {"blas_bytes", count(T::get(t.last, "blas_bytes"))},
+      {"tlas_bytes", count(T::get(t.last, "tlas_bytes"))},
+      {"scratch_bytes", count(T::get(t.last, "scratch_bytes"))},
+      {"triangles", count(T::get(t.last, "triangles"))}};
   return {{"scenario", scenario.name}, {"passes", passes}, {"counters", counters}, {"device", deviceJson(device)}};
 }
 
 // One frame's files: the EXR of every buffer and the debug composite.
-void writeFrameFiles(const std::filesystem::path& out, const Scenario& scenario, uint32_t k, const FrameResult& f) {
+void writeFrameFiles(const std::filesystem::path& out, const Scenario& scenario, uint32_t k, const RenderedFrame& f) {
   char name[32];
   std::snprintf(name, sizeof(name), "frame_%04u", k);
-  writeExr(out / (std::string(name) + ".exr"), frameChannels(f));
+  writeExr(out / (std::string(name) + ".exr"), f.buffers);
   std::vector<Light> lights;
   for (const LightTrack& t : scenario.lights) lights.push_back(t.at(scenario.timeOfFrame(k)));
-  writePngGrey(out / (std::string(name) + ".png"), f.width, f.height, debugComposite(f, lights));
+  writePngGrey(out / (std::string(name) + ".png"), f.buffers.width, f.buffers.height, debugComposite(f.buffers, lights));
 }
 
+// The harness's frame loop (harness/frame_loop.h), as run drives it: the same warm-up and the same
+// CPU-side debug defects around the renderer.
 void renderFrames(const RenderOptions& o, const Scenario& scenario, const Scene& scene, uint32_t frames) {
-  Renderer renderer(RendererOptions{o.device, false});
-  std::cout << "device: " << renderer.device().name << " (" << renderer.device().driverName << " "
-            << renderer.device().driverVersion << ")\n";
+  VulkanEngine engine(EngineOptions{o.device, ""});
+  const DeviceInfo& device = engine.deviceInfo();
+  std::cout << "device: " << device.name << " (" << device.driverName << " " << device.driverVersion << ")\n";
   RenderTally tally;
   tally.lights.resize(scenario.lights.size());
-  // Warm-up: pipelines compile at the first dispatch and AS memory is fresh; neither is measured.
+  FrameLoop loop(engine, scenario, scene);
   // The first frame builds every BLAS into fresh memory: its cost is reported apart, as "first_build".
-  for (uint32_t k = 0; k < scenario.warmupFrames; ++k) {
-    FrameResult w = renderer.renderFrame(scenario, scene, 0);
-    if (k == 0) tally.first = w.counters;
+  if (std::optional<RenderedFrame> w = loop.warmUp()) {
+    tally.first = w->counters;
+    tally.firstPassMs = w->passMs;
   }
   for (uint32_t k = 0; k < frames; ++k) {
-    FrameResult f = renderer.renderFrame(scenario, scene, k);
-    if (k == 0 && scenario.warmupFrames == 0) tally.first = f.counters;
+    RenderedFrame f = loop.render(k);
+    if (k == 0 && scenario.warmupFrames == 0) {
+      tally.first = f.counters;
+      tally.firstPassMs = f.passMs;
+    }
     tally.add(f);
     writeFrameFiles(o.out, scenario, k, f);
   }
-  writeFileAtomically(std::filesystem::path(o.out) / "timings.json", timingsJson(scenario, frames, tally, renderer.device()).dump(2) + "\n");
+  writeFileAtomically(std::filesystem::path(o.out) / "timings.json", timingsJson(scenario, frames, tally, device).dump(2) + "\n");
   std::cout << "wrote " << frames << " frames to " << o.out << "\n";
 }
 

@@ -13,6 +13,7 @@ add_library(shadowbench_harness
   src/gates.cpp
   src/runner.cpp
   src/render_frames.cpp
+  src/frame_loop.cpp
   src/calibrate.cpp
   src/previews.cpp
   src/baseline_store.cpp

@@ -113,6 +113,8 @@ set_tests_properties(docs.module_graph PROPERTIES TIMEOUT 180)
 add_test(NAME e2e.local_shards COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/local_shards_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/local-shards)
 set_tests_properties(e2e.local_shards PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 RUN_SERIAL ON)
+add_test(NAME e2e.render COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/render_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render)
+set_tests_properties(e2e.render PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 300)
 # ci/bench --quick: every benchmark binary still runs and writes its JSON (the renderer's on lavapipe).
 add_test(NAME e2e.bench_quick COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/bench_e2e.sh ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_BINARY_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/bench)

@@ -1,6 +1,7 @@
 #include "shadowbench/harness/measure.h"
 
 #include "shadowbench/harness/flip.h"
+#include "shadowbench/harness/frame_loop.h"
 #include "shadowbench/harness/lag.h"
 #include "shadowbench/harness/reprojection.h"
 #include "shadowbench/harness/temporal_metrics.h"
@@ -254,21 +255,8 @@ void costs(const Scenario& s, const Measurements& m, MetricMap& out) {
       auto it = last.counters.find(counter);
       if (it != last.counters.end()) out[costKey(counter)] = MetricValue::of(it->second);
     }
-    // Rays per pixel among pixels that cast any: the adaptive scheme's cost.
-    double raySum = 0.0;
-    size_t casting = 0;
-    for (uint32_t light = 0; light < s.lights.size(); ++light) {
-      if (const auto* r = last.buffers.find(channelName(LightChannel::Rays, light))) {
-        for (float v : *r) {
-          if (v > 0.0f) {
-            raySum += v;
-            ++casting;
-          }
-        }
-      }
-    }
-    out[costKey("rays_per_pixel")] = casting > 0 ? MetricValue::of(raySum / static_cast<double>(casting))
-                                                 : MetricValue::none("no pixel cast a ray");
+    const std::optional<double> rpp = raysPerCastingPixel({&last}, s.lights.size());
+    out[costKey("rays_per_pixel")] = rpp ? MetricValue::of(*rpp) : MetricValue::none("no pixel cast a ray");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "render_frames.h"
 
+#include "shadowbench/harness/frame_loop.h"
 #include <stdexcept>
 
 namespace sb {
@@ -35,23 +36,21 @@ Measurements renderScenario(const Scenario& s, const Scene& scene, RendererEngin
                             const RenderRequest& request, const Deadline& deadline, std::map<std::string, double>& seconds) {
   Measurements m;
   auto t0 = Clock::now();
-  renderer.begin(s, scene);
-  for (uint32_t w = 0; w < s.warmupFrames; ++w) {
-    renderer.render(0);
-    deadline.check("warm-up frames");
-  }
+  FrameLoop loop(renderer, s, scene);
+  loop.warmUp();
+  deadline.check("warm-up frames");
   for (uint32_t k = 0; k < request.frames; ++k) {
-    m.frames.push_back(renderer.render(k % s.frames));
+    m.frames.push_back(loop.render(k % s.frames));
     deadline.check("frame " + std::to_string(k));
   }
   for (uint32_t k = 0; k < request.timingOnly; ++k) {
-    m.timingOnlyPassMs.push_back(renderer.renderForTiming((request.frames + k) % s.frames));
+    m.timingOnlyPassMs.push_back(loop.renderForTiming((request.frames + k) % s.frames));
     deadline.check("timing frame " + std::to_string(request.frames + k));
   }
   // After the timed frames, not among them: state a renderer carries from frame to frame (history,
   // refitted structures, reused buffers) is what would make the second render of frame 0 differ.
   if (request.repeatFirst && request.frames > 0) {
-    m.repeat = renderer.render(0);
+    m.repeat = loop.render(0);
     deadline.check("the repeated frame 0");
   }
   seconds["render"] += secondsSince(t0);

@@ -69,8 +69,7 @@ class FakeRenderer : public RendererEngine {
       for (float& x : v) x = x < 0.5f ? x + 0.1f / rays : x - 0.1f / rays;
     f.buffers.add("rays.0", rays);
     f.buffers.add("coverage", 1.0f);
-    double delay = r.debug.delayMs.count("shadows") ? r.debug.delayMs.at("shadows") : 0.0;
-    f.passMs["shadows"] = 1.0 + 0.01 * static_cast<double>(frame % 5) + delay;
+    f.passMs["shadows"] = 1.0 + 0.01 * static_cast<double>(frame % 5);
     f.counters["rays_cast"] = kSize * kSize;
     return f;
   }

@@ -13,11 +13,9 @@
 #include "vk/device.h"
 #include "vk/timer.h"
 
-#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <string>
-#include <thread>
 
 namespace sb {
 
@@ -99,8 +97,6 @@ struct Renderer::Impl {
   void runSubmission(passes::Submission submission, passes::FrameContext& frame);
   void finishFrame(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
   void readBack(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
-  void blendHistory(const Scenario& s, FrameResult& out);
-  std::vector<std::vector<float>> history;  // the previous frame's visibility per light (debug.historyWeight)
 };
 
 Renderer::Renderer(const RendererOptions& options) {
@@ -201,35 +197,14 @@ std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint3
   return lightTypes;
 }
 
-// After the frame's fence: timings, counters, the buffers read back, and the debug defects.
+// After the frame's fence: timings, counters and the buffers read back. The CPU-side debug defects
+// (debug.history_weight, debug.delay_ms) are the harness's, around the renderer (harness/frame_loop.h).
 void Renderer::Impl::finishFrame(const Scenario& s, const passes::FrameContext& f, FrameResult& out) {
   out.passMs = timer.read();
-  // debug.delayMs: a host sleep of that length after the frame, added to the pass's measured time, so a
-  // cost gate sees a known, exact regression (GPU timestamps cannot see a host sleep).
-  for (const auto& [pass, ms] : s.renderer.debug.delayMs) {
-    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
-    out.passMs[pass] += ms;
-  }
   const std::string blas(toString(Pass::Blas)), tlas(toString(Pass::Tlas));
   out.counters.blasBuildMs = out.passMs.count(blas) ? out.passMs[blas] : 0.0;
   out.counters.tlasBuildMs = out.passMs.count(tlas) ? out.passMs[tlas] : 0.0;
   readBack(s, f, out);
-  blendHistory(s, out);
-}
-
-// debug.historyWeight: an exponential moving average of visibility with no rejection, the defect a
-// lag gate exists for. History starts again at frame 0 and whenever the image size changes.
-void Renderer::Impl::blendHistory(const Scenario& s, FrameResult& out) {
-  float w = s.renderer.debug.historyWeight;
-  if (w <= 0.0f) return;
-  bool valid = out.frame != 0 && history.size() == out.lights.size();
-  for (size_t i = 0; valid && i < out.lights.size(); ++i) valid = history[i].size() == out.lights[i].visibility.size();
-  if (valid) {
-    for (size_t i = 0; i < out.lights.size(); ++i)
-      for (size_t p = 0; p < history[i].size(); ++p) out.lights[i].visibility[p] = (1.0f - w) * out.lights[i].visibility[p] + w * history[i][p];
-  }
-  history.resize(out.lights.size());
-  for (size_t i = 0; i < out.lights.size(); ++i) history[i] = out.lights[i].visibility;
 }
 
 // The buffers the graph's passes produced, by slot name. A frame the shadow pass did not run (no TLAS

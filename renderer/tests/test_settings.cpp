@@ -228,23 +228,6 @@ TEST(Settings, RetraceTracesRaysAgainAndChangesNothing) {
   EXPECT_EQ(differing(a.lights[0].visibility, q.lights[0].visibility), 0u);
 }
 
-// A CPU-side defect (Renderer::Impl::blendHistory): frame 1 is (1 - w) of its own visibility and w of
-// frame 0's; frame 0 starts the history again.
-TEST(Settings, HistoryWeightBlendsThePreviousFrameIn) {
-  Scenario blended = softEdge({{"seed_frame_index", true}, {"debug", {{"history_weight", 0.5}}}});
-  Scenario plain = softEdge({{"seed_frame_index", true}});
-  Scene scene = buildScene(plain);
-  FrameResult b0 = test::renderer().renderFrame(blended, scene, 0);
-  FrameResult b1 = test::renderer().renderFrame(blended, scene, 1);
-  FrameResult a0 = test::renderer().renderFrame(plain, scene, 0);
-  FrameResult a1 = test::renderer().renderFrame(plain, scene, 1);
-  EXPECT_EQ(b0.lights[0].visibility, a0.lights[0].visibility) << "frame 0 has no history";
-  ASSERT_GT(differing(a0.lights[0].visibility, a1.lights[0].visibility), 20u);
-  for (size_t p = 0; p < a1.coverage.size(); ++p) {
-    EXPECT_NEAR(b1.lights[0].visibility[p], 0.5f * a1.lights[0].visibility[p] + 0.5f * a0.lights[0].visibility[p], 1e-6f) << p;
-  }
-}
-
 // What the run's supervisor is tested with (tests/isolation_e2e.sh): "crash" ends the process with
 // SIGSEGV, "hang" waits in vkWaitForFences and never returns. Each in a child process of its own.
 TEST(Settings, FaultCrashesOrHangsTheRenderer) {

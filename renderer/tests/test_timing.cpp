@@ -1,4 +1,4 @@
-// Per-pass timestamps: every pass of the frame graph is timed, and debug.delayMs adds its known delay.
+// Per-pass timestamps: every pass of the frame graph that runs is timed, on the GPU.
 #include "test_scenes.h"
 
 namespace sb {
@@ -6,7 +6,7 @@ namespace {
 
 using test::Json;
 
-TEST(Timing, EveryPassIsTimedAndDelayIsAdded) {
+TEST(Timing, EveryPassIsTimed) {
   Scenario s = test::scenario("straight_edge_blocker", Json{{"edge_x", 0.25}}, test::hardSunDown());
   s.renderer.depthMode = DepthMode::Unjittered;
   Scene scene = buildScene(s);
@@ -22,9 +22,6 @@ TEST(Timing, EveryPassIsTimedAndDelayIsAdded) {
     EXPECT_GT(plain.passMs[pass], 0.0) << pass;
     EXPECT_LT(plain.passMs[pass], 5000.0) << pass;
   }
-  s.renderer.debug.delayMs["shadows"] = 20.0;
-  FrameResult delayed = test::renderer().renderFrame(s, scene, 0);
-  EXPECT_GE(delayed.passMs["shadows"], 20.0);
   test::expectNoValidationMessages();
 }
 

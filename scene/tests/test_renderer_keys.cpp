@@ -43,8 +43,8 @@ const Shown kShown[] = {
     {"renderer.debug.cone_scale", "renderer/tests/test_settings.cpp", "Settings, ConeScaleWidensOrNarrowsTheConeTheRendererSees"},
     {"renderer.debug.range_scale", "renderer/tests/test_settings.cpp", "Settings, RangeScaleLengthensOrShortensTheRangeTheRendererSees"},
     {"renderer.debug.retrace", "renderer/tests/test_settings.cpp", "Settings, RetraceTracesRaysAgainAndChangesNothing"},
-    {"renderer.debug.history_weight", "renderer/tests/test_settings.cpp", "Settings, HistoryWeightBlendsThePreviousFrameIn"},
-    {"renderer.debug.delay_ms", "renderer/tests/test_timing.cpp", "Timing, EveryPassIsTimedAndDelayIsAdded"},
+    {"renderer.debug.history_weight", "harness/tests/test_frame_loop.cpp", "FrameLoop, HistoryWeightBlendsThePreviousFrameIn"},
+    {"renderer.debug.delay_ms", "harness/tests/test_frame_loop.cpp", "FrameLoop, DelayIsASleepAddedToThePassTime"},
     {"renderer.debug.fault", "renderer/tests/test_settings.cpp", "Settings, FaultCrashesOrHangsTheRenderer"},
 };
 

@@ -49,7 +49,7 @@ struct FrameResult {
   std::vector<glm::vec2> motion; // pixels: this frame's position minus last frame's (unjittered)
   std::vector<float> coverage;   // 1 where a surface was rasterised
   std::vector<glm::vec3> position;  // world position the shadow rays start from (before the offset)
-  std::map<std::string, double> passMs;  // GPU timestamps per pass (+ debug.delayMs)
+  std::map<std::string, double> passMs;  // GPU timestamps per pass
   FrameCounters counters;
 };
 
