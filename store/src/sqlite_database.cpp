@@ -5,6 +5,8 @@
 #include <sqlite3.h>
 
 #include <cctype>
+#include <chrono>
+#include <thread>
 #include <unordered_map>
 
 namespace sb::store {
@@ -43,9 +45,12 @@ class SqliteDatabase : public Database {
     }
     sqlite3_extended_result_codes(mDb, 1);
     sqlite3_busy_timeout(mDb, kBusyTimeoutMs);
-    // WAL: readers never block the writer and a killed writer leaves the file consistent; NORMAL
-    // synchronisation is durable in WAL mode except for the last transactions before a power loss.
-    script("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+    try {
+      configure();
+    } catch (...) {
+      sqlite3_close_v2(mDb);  // the destructor of an object whose constructor threw does not run
+      throw;
+    }
   }
   ~SqliteDatabase() override {
     for (auto& [sql, st] : mStatements) sqlite3_finalize(st);
@@ -79,6 +84,22 @@ class SqliteDatabase : public Database {
       rows.push_back(std::move(row));
     }
     return rows;
+  }
+
+  // WAL: readers never block the writer and a killed writer leaves the file consistent; NORMAL
+  // synchronisation is durable in WAL mode except for the last transactions before a power loss.
+  // Switching a new file to WAL takes its write lock. When the shards of a nightly open a new store at
+  // once, a connection that lost that race while holding a read lock gets SQLITE_BUSY at once: SQLite
+  // skips the busy handler where waiting could deadlock. It tries again, within the busy timeout.
+  void configure() {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeoutMs);
+    for (;;) {
+      const int rc = sqlite3_exec(mDb, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr);
+      if (rc == SQLITE_OK) break;
+      if ((rc & 0xff) != SQLITE_BUSY || std::chrono::steady_clock::now() > deadline) fail("PRAGMA journal_mode = WAL");
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    script("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
   }
 
   void script(const std::string& sql) override {

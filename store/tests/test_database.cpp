@@ -2,10 +2,13 @@
 #include "database.h"
 #include "test_backends.h"
 
+#include <atomic>
 #include <bit>
 #include <cfloat>
 #include <cstdint>
 #include <limits>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 namespace sb::store {
@@ -239,6 +242,46 @@ TEST_P(DatabaseTest, UnreachableDatabaseThrowsNamingIt) {
 }
 
 SB_STORE_BACKENDS(DatabaseTest);
+
+}  // namespace
+}  // namespace sb::store
+
+namespace sb::store {
+namespace {
+
+// The shards of a nightly open a new SQLite store at the same moment. Switching the file to WAL needs
+// its write lock; a connection that lost that race holding a read lock got "database is locked" at
+// once, since SQLite skips the busy handler where waiting could deadlock (e2e.store_sqlite under ASan
+// hit it). The open retries within the busy timeout instead.
+TEST(SqliteOpen, ConnectionsOpeningANewFileAtOnceAllSucceed) {
+  constexpr int kThreads = 4;
+  for (int round = 0; round < 25; ++round) {
+    const std::string path = test::freshUri(test::Backend::Sqlite);
+    std::atomic<int> ready{0};
+    std::mutex mutex;
+    std::vector<std::string> errors;
+    std::vector<std::string> modes;
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t) {
+      threads.emplace_back([&] {
+        ++ready;
+        while (ready.load() < kThreads) std::this_thread::yield();
+        try {
+          std::unique_ptr<Database> db = openSqlite(path);
+          const std::string mode = db->query("PRAGMA journal_mode").at(0).text(0);
+          std::lock_guard lock(mutex);
+          modes.push_back(mode);
+        } catch (const std::exception& e) {
+          std::lock_guard lock(mutex);
+          errors.push_back(e.what());
+        }
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    ASSERT_TRUE(errors.empty()) << "round " << round << ": " << errors.front();
+    for (const std::string& m : modes) EXPECT_EQ(m, "wal");
+  }
+}
 
 }  // namespace
 }  // namespace sb::store
