@@ -172,7 +172,16 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
 }
 
 std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::string_view pass) {
-  return untimedBy(s.child("renderer"), sc.renderer, pass);
+  if (auto why = untimedBy(s.child("renderer"), sc.renderer, pass)) return why;
+  // The renderer times "blas" only in frames that build or refit a BLAS: with no geometry that can
+  // deform, that is the scenario's first frame alone. A glTF clip may move nodes only; it is let
+  // through, and such a gate is inconclusive at run time with the reason.
+  const bool deforms = std::any_of(sc.geometry.begin(), sc.geometry.end(),
+                                   [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; });
+  if (findPass(pass) == Pass::Blas && !deforms)
+    return std::string("the blas pass is timed only in frames that build or refit a BLAS, and no geometry of this scenario "
+                       "deforms (animation.vertex_wave or a glTF clip): its BLASes are built once, at its first frame");
+  return std::nullopt;
 }
 
 std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light) {

@@ -262,6 +262,8 @@ const Case kCases[] = {
     {"control_turns_off_what_a_gate_reads", R"({"renderer": {"denoiser": {"enabled": true}}, "gates": [{"name": "d", "metric": "rmse", "buffer": "denoised", "threshold": 1}],
        "known_bad": [{"name": "off", "description": "d", "set": {"renderer": {"denoiser": {"enabled": false}}}}]})", true,
      "scenarios[0].known_bad[0].set", "gate \"d\" cannot be measured with this patch: only the denoiser writes the denoised buffer"},
+    {"gate_on_blas_of_static_geometry", R"({"gates": [{"metric": "pass_ms", "pass": "blas", "comparison": "baseline", "threshold": 0.1}]})",
+     true, "scenarios[0].gates[0].pass", "no geometry of this scenario deforms"},
     {"control_untimes_a_gated_pass", R"({"renderer": {"denoiser": {"enabled": true}},
        "gates": [{"name": "cost", "metric": "pass_ms", "pass": "denoise", "comparison": "baseline", "threshold": 0.1}],
        "known_bad": [{"name": "off", "description": "d", "set": {"renderer": {"denoiser": {"enabled": false}}}, "expect_fail": ["cost"]}]})", true,
