@@ -1,6 +1,7 @@
 // shadowbench: the command line over the scene model, renderers, harness and reports.
 #include "commands.h"
 
+#include "shadowbench/harness/allocator.h"
 #include "shadowbench/reference/reference.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   // A file past the size limit (ulimit -f) then fails its write with EFBIG, reported like a full disk,
   // instead of the signal ending the process with the results unsaid (as PostgreSQL does).
   std::signal(SIGXFSZ, SIG_IGN);
+  sb::keepFreedMemory();
   CLI::App app{"shadowbench: a test harness for real-time ray-traced shadows"};
   // The reference's code hash says which reference cache entries this build can use (reference.h).
   app.set_version_flag("--version", std::string("shadowbench ") + SHADOWBENCH_VERSION + "\nreference code " +

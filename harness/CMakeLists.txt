@@ -14,6 +14,7 @@ add_library(shadowbench_harness
   src/runner.cpp
   src/render_frames.cpp
   src/frame_loop.cpp
+  src/allocator.cpp
   src/calibrate.cpp
   src/previews.cpp
   src/baseline_store.cpp

@@ -3,6 +3,7 @@
 // at the nightly suite's 320x180 and at 1280x720, with 4 and 16 timed frames. The frames are
 // synthetic: a soft shadow edge, a contact shadow and noise of one ray per pixel, against the smooth
 // truth; measure() reads values, not where they came from, so the work is the nightly's.
+#include "shadowbench/harness/allocator.h"
 #include "shadowbench/harness/measure.h"
 #include "shadowbench/scene/suite_parser.h"
 
@@ -10,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <random>
 
 namespace sb {
@@ -95,4 +98,13 @@ BENCHMARK(BM_Measure)->Args({320, 180, 4})->Args({320, 180, 16})->Args({1280, 72
 }  // namespace
 }  // namespace sb
 
-BENCHMARK_MAIN();
+// As the shadowbench binary runs it; SHADOWBENCH_DEFAULT_MALLOC=1 measures glibc's defaults instead.
+int main(int argc, char** argv) {
+  const char* plain = std::getenv("SHADOWBENCH_DEFAULT_MALLOC");
+  if (!(plain && std::string(plain) == "1")) sb::keepFreedMemory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
