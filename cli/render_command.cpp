@@ -61,7 +61,7 @@ struct RenderTally {
     double raysTraced = 0, facesAway = 0, outOfRange = 0, outsideCone = 0, belowHorizon = 0;
   };
   std::vector<PerLight> lights;
-  std::vector<RenderedFrame> raysOnly;  // each frame's rays.<i> channels: rays per casting pixel
+  CastingRays casting;
   std::map<std::string, double> first, last;  // first: the frame that built every BLAS into fresh memory
   std::map<std::string, double> firstPassMs;
 
@@ -76,8 +76,7 @@ struct RenderTally {
     rebuilds += get(c, "blas_built");
     rays += get(c, "rays_cast");
     for (const auto& [pass, ms] : f.passMs) passSamples[pass].push_back(ms);
-    RenderedFrame r;
-    r.buffers = ChannelImage(f.buffers.width, f.buffers.height);
+    casting.add(f, lights.size());
     for (size_t i = 0; i < lights.size(); ++i) {
       const std::string light = ".light" + std::to_string(i);
       lights[i].raysTraced += get(c, "rays_cast" + light);
@@ -85,10 +84,7 @@ struct RenderTally {
       lights[i].outOfRange += get(c, skipCounterName("out_of_range", i));
       lights[i].outsideCone += get(c, skipCounterName("outside_cone", i));
       lights[i].belowHorizon += get(c, "samples_below_horizon" + light);
-      if (const std::vector<float>* channel = f.buffers.find(channelName(LightChannel::Rays, i)))
-        r.buffers.add(channelName(LightChannel::Rays, i)) = *channel;
     }
-    raysOnly.push_back(std::move(r));
     last = c;
   }
 };
@@ -108,10 +104,8 @@ nlohmann::ordered_json timingsJson(const Scenario& scenario, uint32_t frames, co
                         {"skipped_outside_cone", count(c.outsideCone)},
                         {"samples_below_horizon", count(c.belowHorizon)}});
   }
-  std::vector<const RenderedFrame*> rayFrames;
-  for (const RenderedFrame& f : t.raysOnly) rayFrames.push_back(&f);
   // The metric's rays_per_pixel (docs/metrics.md): per lit, facing pixel, pooled over the frames.
-  const std::optional<double> rpp = raysPerCastingPixel(rayFrames, scenario.lights.size());
+  const std::optional<double> rpp = t.casting.perPixel();
   nlohmann::ordered_json counters = {
       {"frames", frames},
       {"rays_traced", count(t.rays)},

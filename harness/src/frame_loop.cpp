@@ -54,19 +54,25 @@ void FrameLoop::blendHistory(uint32_t frame, ChannelImage& buffers) {
   }
 }
 
+void CastingRays::add(const RenderedFrame& frame, size_t lights) {
+  for (size_t light = 0; light < lights; ++light)
+    if (const std::vector<float>* rays = frame.buffers.find(channelName(LightChannel::Rays, light)))
+      for (float v : *rays)
+        if (v > 0.0f) {
+          mRays += v;
+          ++mPixels;
+        }
+}
+
+std::optional<double> CastingRays::perPixel() const {
+  if (mPixels == 0) return std::nullopt;
+  return mRays / static_cast<double>(mPixels);
+}
+
 std::optional<double> raysPerCastingPixel(const std::vector<const RenderedFrame*>& frames, size_t lights) {
-  double sum = 0.0;
-  size_t casting = 0;
-  for (const RenderedFrame* f : frames)
-    for (size_t light = 0; light < lights; ++light)
-      if (const std::vector<float>* rays = f->buffers.find(channelName(LightChannel::Rays, light)))
-        for (float v : *rays)
-          if (v > 0.0f) {
-            sum += v;
-            ++casting;
-          }
-  if (casting == 0) return std::nullopt;
-  return sum / static_cast<double>(casting);
+  CastingRays c;
+  for (const RenderedFrame* f : frames) c.add(*f, lights);
+  return c.perPixel();
 }
 
 }  // namespace sb

@@ -220,11 +220,13 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
   const vk::Buffer* motionBuffer = produced("motion");
   if (!depthBuffer || !normalBuffer || !motionBuffer) throw RenderError("the frame graph produced no G-buffer");
   const bool traced = f.traced();
-  const vk::Buffer* shadowBuffers[] = {produced("position"), produced("counters"), produced("visibility"), produced("hitT"), produced("rays")};
-  const vk::Buffer* denoisedBuffer = produced("denoised");
+  struct {
+    const vk::Buffer *position, *counters, *visibility, *hitT, *rays;
+  } const shadow{produced("position"), produced("counters"), produced("visibility"), produced("hitT"), produced("rays")};
+  const vk::Buffer* denoisedBuffer = produced("denoised");  // only where the denoise pass ran, which needs a trace
   std::vector<const vk::Buffer*> fetched = {depthBuffer, normalBuffer, motionBuffer};
   if (traced) {
-    for (const vk::Buffer* b : shadowBuffers) {
+    for (const vk::Buffer* b : {shadow.position, shadow.counters, shadow.visibility, shadow.hitT, shadow.rays}) {
       if (!b) throw RenderError("the frame graph traced shadows but produced no shadow buffers");
       fetched.push_back(b);
     }
@@ -234,7 +236,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
   const float* depth = readback.view<float>(*depthBuffer);
   const glm::vec4* normal = readback.view<glm::vec4>(*normalBuffer);
   const glm::vec4* motion = readback.view<glm::vec4>(*motionBuffer);
-  const glm::vec4* position = traced ? readback.view<glm::vec4>(*shadowBuffers[0]) : nullptr;
+  const glm::vec4* position = traced ? readback.view<glm::vec4>(*shadow.position) : nullptr;
   glm::vec2 jitter = s.jitterOfFrame(out.frame);
   bool reconstructed = s.renderer.depthMode == DepthMode::Reconstructed;
   out.depth.resize(n);
@@ -254,13 +256,13 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
     LightBuffers lb;
     LightCounters c;
     if (traced) {
-      const float* v = readback.view<float>(*shadowBuffers[2]) + i * n;
-      const float* h = readback.view<float>(*shadowBuffers[3]) + i * n;
-      const float* r = readback.view<float>(*shadowBuffers[4]) + i * n;
+      const float* v = readback.view<float>(*shadow.visibility) + i * n;
+      const float* h = readback.view<float>(*shadow.hitT) + i * n;
+      const float* r = readback.view<float>(*shadow.rays) + i * n;
       lb.visibility.assign(v, v + n);
       lb.hitT.assign(h, h + n);
       lb.rays.assign(r, r + n);
-      const uint32_t* k = readback.view<uint32_t>(*shadowBuffers[1]) + i * shared::kCounterCount;
+      const uint32_t* k = readback.view<uint32_t>(*shadow.counters) + i * shared::kCounterCount;
       c.raysTraced = k[shared::kCounterRaysTraced];
       c.skippedFacesAway = k[shared::kCounterSkipFacesAway];
       c.skippedOutOfRange = k[shared::kCounterSkipOutOfRange];
@@ -272,7 +274,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
       lb.hitT.assign(n, shared::kNoBlocker);
       lb.rays.assign(n, 0.0f);
     }
-    if (denoisedBuffer && traced) {
+    if (denoisedBuffer) {
       const float* d = readback.view<float>(*denoisedBuffer) + i * n;
       lb.denoised.assign(d, d + n);
     } else if (s.renderer.denoiser.enabled) {

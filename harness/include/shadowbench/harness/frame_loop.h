@@ -39,8 +39,19 @@ class FrameLoop {
   std::vector<std::vector<float>> mHistory;  // the previous frame's V per light (history_weight)
 };
 
-// Shadow rays per pixel among the pixels that cast any, over every light of `frames`: the cost of the
-// adaptive scheme, what the metric rays_per_pixel reports (docs/metrics.md). None when no pixel cast.
+// Shadow rays per pixel among the pixels that cast any, over every light of the frames added: the cost
+// of the adaptive scheme, what the metric rays_per_pixel reports (docs/metrics.md).
+class CastingRays {
+ public:
+  void add(const RenderedFrame& frame, size_t lights);
+  std::optional<double> perPixel() const;  // none when no pixel cast
+
+ private:
+  double mRays = 0.0;
+  size_t mPixels = 0;
+};
+
+// The same over `frames` at once.
 std::optional<double> raysPerCastingPixel(const std::vector<const RenderedFrame*>& frames, size_t lights);
 
 }  // namespace sb
