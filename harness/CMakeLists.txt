@@ -10,6 +10,7 @@ add_library(shadowbench_harness
   src/flip_color.cpp
   src/flip_filters.cpp
   src/measure.cpp
+  src/counter_accounting.cpp
   src/gates.cpp
   src/runner.cpp
   src/render_frames.cpp

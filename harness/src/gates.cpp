@@ -37,6 +37,7 @@ GateResult absoluteGate(const GateSpec& g, const std::string& key, const MetricV
   bool ok = compare(g.comparison, *value.value, g.threshold);
   r.verdict = ok ? Verdict::Pass : Verdict::Fail;
   r.reason = key + " = " + fmt(*value.value) + (ok ? ", " : ", not ") + r.comparison + " " + fmt(g.threshold);
+  if (!ok && !value.note.empty()) r.reason += ": " + value.note;
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "shadowbench/harness/measure.h"
 
+#include "shadowbench/harness/counter_accounting.h"
 #include "shadowbench/harness/flip.h"
 #include "shadowbench/harness/frame_loop.h"
 #include "shadowbench/harness/lag.h"
@@ -316,6 +317,22 @@ void cullingShares(const Scenario& s, const Measurements& m, MetricMap& out) {
   if (largest) out[costKey("culled_share_difference")] = MetricValue::of(*largest);
 }
 
+// The worst of every rendered frame's counter identities (counter_accounting.h); the note names it.
+void counterAccounting(const Scenario& s, const Measurements& m, MetricMap& out) {
+  std::optional<CounterMismatch> worst;
+  for (const RenderedFrame& f : m.frames) {
+    std::optional<CounterMismatch> c = counterMismatch(s, f);
+    if (c && (!worst || c->share > worst->share)) worst = std::move(c);
+  }
+  if (!worst) {
+    if (!m.frames.empty()) out[costKey("counter_mismatch")] = MetricValue::none("the renderer reports no ray counters or no coverage channel");
+    return;
+  }
+  MetricValue v = MetricValue::of(worst->share);
+  v.note = worst->what;
+  out[costKey("counter_mismatch")] = std::move(v);
+}
+
 // Frame 0 against its second render: every channel the renderer wrote (visibility, hitT, rays,
 // depth, normals), since a difference anywhere means the same input gave a different output.
 void determinism(const Measurements& m, MetricMap& out) {
@@ -375,6 +392,7 @@ MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions
   costs(s, m, out);
   referenceNoise(s, m, out);
   cullingShares(s, m, out);
+  counterAccounting(s, m, out);
   determinism(m, out);
   return out;
 }

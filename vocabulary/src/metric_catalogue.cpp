@@ -43,6 +43,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"reference_culled_share_faces_away", K::Info, A::MeanOverFrames, false, false, "the reference's share of covered pixels facing away, per light"},
       {"reference_culled_share_out_of_range", K::Info, A::MeanOverFrames, false, false, "the reference's share of covered pixels beyond the range, per light"},
       {"reference_culled_share_outside_cone", K::Info, A::MeanOverFrames, false, false, "the reference's share of covered pixels outside the cone, per light"},
+      {"counter_mismatch", K::Other, A::MaxOverFrames, false, false,
+       "largest share of samples, pixels or rays the renderer's counters leave unaccounted for by its own buffers"},
       {"reference_stderr_mean", K::Info, A::MeanOverFrames, false, false, "the reference's own mean standard error of V, per light"},
       {"flip_ppd", K::Info, A::Setting, false, false, "pixels per degree FLIP was evaluated at"},
   };

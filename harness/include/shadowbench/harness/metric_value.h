@@ -10,7 +10,7 @@ namespace sb {
 
 struct MetricValue {
   std::optional<double> value;
-  std::string note;  // why value is empty
+  std::string note;  // why value is empty; beside a value, what it stands for (counter_mismatch names its identity)
 
   static MetricValue of(double v) {
     if (!std::isfinite(v)) return none("not a finite number");
