@@ -252,7 +252,7 @@ void costs(const Scenario& s, const Measurements& m, MetricMap& out) {
   if (!rays.empty()) out[costKey("rays_cast")] = MetricValue::of(median(rays));
   if (!m.frames.empty()) {
     const RenderedFrame& last = m.frames.back();
-    for (const char* counter : {"as_build_ms", "as_bytes"}) {
+    for (const char* counter : {"as_build_ms", "as_bytes", "blas_built", "blas_refit"}) {
       auto it = last.counters.find(counter);
       if (it != last.counters.end()) out[costKey(counter)] = MetricValue::of(it->second);
     }

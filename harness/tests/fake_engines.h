@@ -71,6 +71,8 @@ class FakeRenderer : public RendererEngine {
     f.buffers.add("coverage", 1.0f);
     f.passMs["shadows"] = 1.0 + 0.01 * static_cast<double>(frame % 5);
     f.counters["rays_cast"] = kSize * kSize;
+    f.counters["blas_built"] = frame == 0 ? 1 : 0;
+    f.counters["blas_refit"] = 0;
     return f;
   }
   const Scenario* mScenario = nullptr;

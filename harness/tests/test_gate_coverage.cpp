@@ -53,7 +53,7 @@ Measurements fakeRun(const Scenario& s) {
     f.buffers.add("motion.X", 0.0f);
     f.buffers.add("motion.Y", 0.0f);
     f.passMs["shadows"] = 1.0 + 0.1 * k;
-    f.counters = {{"rays_cast", static_cast<double>(n)}, {"as_build_ms", 1.0}, {"as_bytes", 1024.0}, {"rays_skipped_faces_away.light0", 0.0},
+    f.counters = {{"rays_cast", static_cast<double>(n)}, {"as_build_ms", 1.0}, {"as_bytes", 1024.0}, {"blas_built", 0.0}, {"blas_refit", 0.0}, {"rays_skipped_faces_away.light0", 0.0},
                   {"rays_skipped_out_of_range.light0", 0.0}, {"rays_skipped_outside_cone.light0", 0.0}};
     m.frames.push_back(f);
     const auto& listed = s.reference.frames;

@@ -26,7 +26,8 @@ RenderedFrame renderedFrame(uint32_t k) {
   f.buffers.add(channelName(VectorChannel::Motion, 0), 0.0f);
   f.buffers.add(channelName(VectorChannel::Motion, 1), 0.0f);
   f.passMs = {{"shadows", 1.0}, {"gbuffer", 0.5}};
-  f.counters = {{"rays_cast", 1024.0}, {"as_build_ms", 2.0}, {"as_bytes", 4096.0}, {"rays_skipped_faces_away.light0", 10.0},
+  f.counters = {{"rays_cast", 1024.0}, {"as_build_ms", 2.0}, {"as_bytes", 4096.0}, {"blas_built", 0.0}, {"blas_refit", 1.0},
+                {"rays_skipped_faces_away.light0", 10.0},
                 {"rays_skipped_out_of_range.light0", 20.0}, {"rays_skipped_outside_cone.light0", 30.0}};
   return f;
 }

@@ -129,7 +129,7 @@ Json rendererJson(const RendererSettings& r) {
       {"debug", Json{{"alpha_test", r.debug.alphaTest}, {"translucent_layer_weight", r.debug.translucentLayerWeight},
                      {"adaptive_phase2_never", r.debug.adaptivePhase2Never}, {"light_size_scale", r.debug.lightSizeScale},
                      {"cone_scale", r.debug.coneScale}, {"range_scale", r.debug.rangeScale},
-                     {"history_weight", r.debug.historyWeight}, {"retrace", r.debug.retrace},
+                     {"history_weight", r.debug.historyWeight}, {"retrace", r.debug.retrace}, {"blas_refit", r.debug.blasRefit},
                      {"delay_ms", delay}, {"fault", toString(r.debug.fault)}}},
   };
 }

@@ -147,11 +147,14 @@ void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettin
   refuseDelays(refuse, n, rs);
 }
 
-void refuseUnusedLightScales(Reader& r, const Node& renderer, const RendererSettings& rs, const std::vector<LightTrack>& lights) {
+void refuseUnusedLightScales(Reader& r, const Node& renderer, const RendererSettings& rs, const std::vector<LightTrack>& lights,
+                             const std::vector<GeometrySpec>& geometry) {
   auto any = [&](auto has) { return std::any_of(lights.begin(), lights.end(), [&](const LightTrack& l) { return has(l.base.type); }); };
   const Node debug = renderer.child("debug");
   if (rs.debug.coneScale != 1.0f && !any([](LightType t) { return t == LightType::Spot || t == LightType::Rect; }))
     r.error(debug.child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
+  if (!rs.debug.blasRefit && !std::any_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; }))
+    r.error(debug.child("blas_refit"), "has no effect: no geometry of this scenario deforms (animation.vertex_wave or a glTF clip), so no BLAS is ever refitted");
   if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
     r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
 }

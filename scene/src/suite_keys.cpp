@@ -35,7 +35,7 @@ const std::map<std::string_view, KeyList>& suiteKeys() {
       {"renderer.denoiser", {"enabled", "radius", "edge_stopping", "depth_sigma", "normal_sigma"}},
       {"renderer.shadow_maps", {"cascades", "ray_traced_distance", "resolution"}},
       {"renderer.debug", {"alpha_test", "translucent_layer_weight", "adaptive_phase2_never", "light_size_scale", "cone_scale", "range_scale", "history_weight",
-                          "retrace", "delay_ms", "fault"}},
+                          "retrace", "blas_refit", "delay_ms", "fault"}},
       {"renderer.debug.delay_ms", passNames()},
       {"reference", {"samples_per_pixel", "mode", "frames", "hit_t_samples"}},
       {"seeds", {"base", "offsets"}},

@@ -193,6 +193,7 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     rs.debug.rangeScale = static_cast<float>(r.number(d, "range_scale", rs.debug.rangeScale, 0.0, 4.0));
     rs.debug.historyWeight = static_cast<float>(r.number(d, "history_weight", rs.debug.historyWeight, 0.0, 0.99));
     rs.debug.retrace = static_cast<float>(r.number(d, "retrace", rs.debug.retrace, 0.0, 8.0));
+    rs.debug.blasRefit = r.boolean(d, "blas_refit", rs.debug.blasRefit);
     rs.debug.fault = r.enumeration(d, "fault", rs.debug.fault, kDebugFaults);
     if (Node delay = d.child("delay_ms"); !delay.missing()) {
       if (!delay.value().is_object()) {
@@ -468,7 +469,7 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
   sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
-  refuseUnusedLightScales(r, s.child("renderer"), sc.renderer, sc.lights);
+  refuseUnusedLightScales(r, s.child("renderer"), sc.renderer, sc.lights, sc.geometry);
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
   sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);

@@ -42,6 +42,7 @@ const Shown kShown[] = {
     {"renderer.debug.light_size_scale", "renderer/tests/test_settings.cpp", "Settings, LightSizeScaleWidensThePenumbraTheRendererSees"},
     {"renderer.debug.cone_scale", "renderer/tests/test_settings.cpp", "Settings, ConeScaleWidensOrNarrowsTheConeTheRendererSees"},
     {"renderer.debug.range_scale", "renderer/tests/test_settings.cpp", "Settings, RangeScaleLengthensOrShortensTheRangeTheRendererSees"},
+    {"renderer.debug.blas_refit", "renderer/tests/test_animation.cpp", "Animation, BlasRefitOffRebuildsTheDeformedMeshEveryFrame"},
     {"renderer.debug.retrace", "renderer/tests/test_settings.cpp", "Settings, RetraceTracesRaysAgainAndChangesNothing"},
     {"renderer.debug.history_weight", "harness/tests/test_frame_loop.cpp", "FrameLoop, HistoryWeightBlendsThePreviousFrameIn"},
     {"renderer.debug.delay_ms", "harness/tests/test_frame_loop.cpp", "FrameLoop, DelayIsASleepAddedToThePassTime"},

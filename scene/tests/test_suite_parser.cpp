@@ -214,6 +214,8 @@ const Case kCases[] = {
      "no light of this scenario is a spot or rect light"},
     {"range_scale_without_a_range", R"({"renderer": {"debug": {"range_scale": 2}}})", true, "scenarios[0].renderer.debug.range_scale",
      "every light of this scenario is directional"},
+    {"blas_refit_off_without_deforming_geometry", R"({"renderer": {"debug": {"blas_refit": false}}})", true, "scenarios[0].renderer.debug.blas_refit",
+     "no geometry of this scenario deforms"},
     {"light_size_scale_negative", R"({"renderer": {"debug": {"light_size_scale": -1}}})", true, "scenarios[0].renderer.debug.light_size_scale", "in [0, 10], got -1"},
     {"curve_unknown_metric", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays", "y": "rmse"}]})", true,
      "scenarios[0].curves[0].x", "does not start with a metric name"},

@@ -33,6 +33,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"rays_per_pixel", K::Cost, A::LastFrame, false, false, "shadow rays per lit, facing pixel"},
       {"as_build_ms", K::Cost, A::LastFrame, false, false, "acceleration structure build time, milliseconds"},
       {"as_bytes", K::Cost, A::LastFrame, false, false, "acceleration structure memory, bytes"},
+      {"blas_built", K::Cost, A::LastFrame, false, false, "BLASes built from scratch in the last frame"},
+      {"blas_refit", K::Cost, A::LastFrame, false, false, "BLASes refitted in the last frame"},
       {"determinism_max_diff", K::Other, A::RepeatedFrame, false, false, "largest difference between two renders of one frame"},
       {"determinism_pixels", K::Other, A::RepeatedFrame, false, false, "pixels that differ between two renders of one frame"},
       {"culled_share_difference", K::Other, A::MaxOverFrames, false, false,

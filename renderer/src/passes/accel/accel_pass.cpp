@@ -35,7 +35,8 @@ void AccelPass::record(VkCommandBuffer cmd, FrameContext& frame) {
     if (!mBlas[i]->built() || buffers.changed()[i]) {
       if (!anyBlas) timer.begin(cmd, Pass::Blas);
       anyBlas = true;
-      bool refit = mBlas[i]->built();
+      // debug.blas_refit false: a deformed mesh's BLAS is built anew each frame, into the same memory.
+      bool refit = mBlas[i]->built() && frame.scenario.renderer.debug.blasRefit;
       mBlas[i]->record(cmd, refit);
       (refit && ranges[i].dynamic ? counters.blasRefit : counters.blasBuilt)++;
     }

@@ -112,6 +112,7 @@ struct DebugSettings {
   // pixel and one more for a share frac(retrace) of them. Real GPU work for cost gates to catch,
   // unlike delayMs, a host sleep the GPU timestamps never see.
   float retrace = 0.0f;
+  bool blasRefit = true;                      // false: a deformed mesh's BLAS is rebuilt every frame, not refitted
   std::map<std::string, double> delayMs;      // pass name -> extra milliseconds
   DebugFault fault = DebugFault::None;        // each frame: SIGSEGV, a fence wait that never returns, or a call the validation layer reports
   bool operator==(const DebugSettings&) const = default;
