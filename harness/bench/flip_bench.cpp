@@ -4,6 +4,7 @@
 #include "shadowbench/harness/flip.h"
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -39,6 +40,11 @@ void BM_FlipErrorMap(benchmark::State& state) {
   const sb::RgbImage reference = image(w, h, 0.0f, 0.0f, 1), test = image(w, h, 0.004f, 0.03f, 2);
   for (auto _ : state) benchmark::DoNotOptimize(sb::flipErrorMap(reference, test));
   state.counters["threads"] = threads;
+  // The process's peak resident memory so far: run one case alone (--benchmark_filter) to read what
+  // that size needs, the two input images and FLIP's planes included.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FlipErrorMap)->Args({640, 360, 0})->Args({640, 360, 1})->Args({1920, 1080, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -31,21 +33,69 @@ void forEachPixel(size_t n, F&& f) {
   });
 }
 
-// sRGB in -> linear RGB, clamped to [0, 1] as the reference clamps its LDR input -> XYZ -> YCxCz.
-std::vector<glm::vec3> toYcxcz(const RgbImage& image) {
-  std::vector<glm::vec3> out(image.pixelCount());
-  forEachPixel(out.size(), [&](size_t i) {
-    glm::vec3 encoded(image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]);
-    glm::vec3 linear = glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
-    out[i] = flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
-  });
-  return out;
+// One image's planes through the pipeline: eight of the image's size.
+struct ImageWork {
+  flip::ColourPlanes colour;
+  flip::FeaturePlanes features;
+};
+
+// The planes of one call, kept for the next: at 1920x1080 each plane is 8 MB, and fresh ones cost a
+// page fault per 4 KB and a zero fill. A pool, not thread-local storage: a thread waiting inside one
+// call's parallel loop may run another call's task, which must not share its planes.
+struct Work {
+  ImageWork reference, test;
+};
+
+class WorkPool {
+ public:
+  std::unique_ptr<Work> take() {
+    std::lock_guard<std::mutex> lock(mMutex);
+    if (mFree.empty()) return std::make_unique<Work>();
+    std::unique_ptr<Work> w = std::move(mFree.back());
+    mFree.pop_back();
+    return w;
+  }
+  void give(std::unique_ptr<Work> w) {
+    std::lock_guard<std::mutex> lock(mMutex);
+    mFree.push_back(std::move(w));
+  }
+
+ private:
+  std::mutex mMutex;
+  std::vector<std::unique_ptr<Work>> mFree;
+};
+
+WorkPool& workPool() {
+  static WorkPool pool;
+  return pool;
 }
 
-std::vector<float> luminance(const std::vector<glm::vec3>& ycxcz) {
-  std::vector<float> out(ycxcz.size());
-  std::transform(ycxcz.begin(), ycxcz.end(), out.begin(), [](glm::vec3 c) { return flip::normalisedLuminance(c); });
-  return out;
+// sRGB in -> linear RGB, clamped to [0, 1] as the reference clamps its LDR input -> XYZ -> YCxCz, as
+// planes, and the normalised luminance of the feature pipeline.
+void toPlanes(const RgbImage& image, ImageWork& w) {
+  const size_t n = image.pixelCount();
+  for (std::vector<float>* p : {&w.colour.y, &w.colour.cx, &w.colour.cz, &w.features.luminance}) p->resize(n);
+  forEachPixel(n, [&](size_t i) {
+    glm::vec3 encoded(image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]);
+    glm::vec3 linear = glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
+    const glm::vec3 c = flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
+    w.colour.y[i] = c.x;
+    w.colour.cx[i] = c.y;
+    w.colour.cz[i] = c.z;
+    w.features.luminance[i] = flip::normalisedLuminance(c);
+  });
+}
+
+// The colour pipeline (filtered colours), then the feature pipeline (on the unfiltered luminance), of
+// one image. One after the other, so that they share a scratch plane: the two images run side by
+// side and every convolution spreads its rows over the cores, which keeps two cores busy already.
+void runImage(const RgbImage& image, ImageWork& w, uint32_t width, uint32_t height, const flip::SpatialFilters& spatial,
+              const flip::FeatureFilters& features) {
+  toPlanes(image, w);
+  flip::filterPlanes(w.colour, width, height, spatial);
+  w.features.scratch.swap(w.colour.scratch);
+  flip::detectFeatures(w.features, width, height, features);
+  w.features.scratch.swap(w.colour.scratch);
 }
 
 }  // namespace
@@ -74,24 +124,22 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   const flip::FeatureFilters features = flip::featureFilters(ppd);
   if (reference.pixelCount() == 0) return {};
 
-  std::vector<glm::vec3> refYcxcz, testYcxcz;
-  tbb::parallel_invoke([&] { refYcxcz = toYcxcz(reference); }, [&] { testYcxcz = toYcxcz(test); });
-
-  // The colour pipeline (filtered colours) and the feature pipeline (on the unfiltered luminance),
-  // each for both images: four independent computations, run side by side.
-  std::vector<glm::vec3> refFiltered, testFiltered;
-  flip::FeatureMaps refFeatures, testFeatures;
-  tbb::parallel_invoke([&] { refFiltered = flip::filterYcxcz(refYcxcz, w, h, spatial); },
-                       [&] { testFiltered = flip::filterYcxcz(testYcxcz, w, h, spatial); },
-                       [&] { refFeatures = flip::detectFeatures(luminance(refYcxcz), w, h, features); },
-                       [&] { testFeatures = flip::detectFeatures(luminance(testYcxcz), w, h, features); });
+  std::unique_ptr<Work> work = workPool().take();
+  struct Return {
+    std::unique_ptr<Work>& w;
+    ~Return() { workPool().give(std::move(w)); }
+  } giveBack{work};
+  ImageWork& ref = work->reference;
+  ImageWork& tst = work->test;
+  tbb::parallel_invoke([&] { runImage(reference, ref, w, h, spatial, features); },
+                       [&] { runImage(test, tst, w, h, spatial, features); });
   const float cmax = flip::maxColorError();
 
   std::vector<float> error(reference.pixelCount());
   forEachPixel(error.size(), [&](size_t i) {
-    const float color = flip::colorError(refFiltered[i], testFiltered[i], cmax);
-    const float feature = flip::featureDifference(refFeatures.edge[i], testFeatures.edge[i], refFeatures.point[i],
-                                                  testFeatures.point[i]);
+    const float color = flip::colorError(ref.colour.filtered(i), tst.colour.filtered(i), cmax);
+    const float feature = flip::featureDifference(ref.features.edge[i], tst.features.edge[i], ref.features.point[i],
+                                                  tst.features.point[i]);
     error[i] = flip::combine(color, feature);
   });
   return error;

@@ -67,10 +67,11 @@ void convolveColumns(const std::vector<float>& in, std::vector<float>& out, uint
                      const std::vector<float>& kernel) {
   const int r = static_cast<int>(kernel.size() / 2);
   const int height = static_cast<int>(h);
-  out.assign(in.size(), 0.0f);
+  out.resize(in.size());  // a reused buffer keeps its pages: no fresh zeroed memory per call
   tbb::parallel_for(tbb::blocked_range<int>(0, height, kRowsPerTask), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y) {
       float* dst = out.data() + static_cast<size_t>(y) * w;
+      std::fill(dst, dst + w, 0.0f);
       for (size_t j = 0; j < kernel.size(); ++j) {
         const int yy = std::clamp(y + static_cast<int>(j) - r, 0, height - 1);
         const float* src = in.data() + static_cast<size_t>(yy) * w;
@@ -81,13 +82,6 @@ void convolveColumns(const std::vector<float>& in, std::vector<float>& out, uint
   });
 }
 
-std::vector<float> separable(const std::vector<float>& in, uint32_t w, uint32_t h, const std::vector<float>& alongX,
-                             const std::vector<float>& alongY) {
-  std::vector<float> tmp, out;
-  convolveRows(in, tmp, w, h, alongX);
-  convolveColumns(tmp, out, w, h, alongY);
-  return out;
-}
 
 void checkPpd(float ppd) {
   if (!(ppd > 0.0f) || !std::isfinite(ppd)) throw std::invalid_argument("FLIP: pixels per degree must be positive and finite");
@@ -136,21 +130,30 @@ SpatialFilters spatialFilters(float ppd) {
   return f;
 }
 
+void filterPlanes(ColourPlanes& c, uint32_t w, uint32_t h, const SpatialFilters& f) {
+  const size_t n = static_cast<size_t>(w) * h;
+  if (c.y.size() != n || c.cx.size() != n || c.cz.size() != n) throw std::invalid_argument("FLIP: image buffer does not match its dimensions");
+  // Each column pass writes over a plane its row pass has already read, so four planes and one
+  // scratch hold the whole pipeline; every output's sum is the same sequence of operations.
+  convolveRows(c.y, c.scratch, w, h, f.achromatic);
+  convolveColumns(c.scratch, c.y, w, h, f.achromatic);
+  convolveRows(c.cx, c.scratch, w, h, f.redGreen);
+  convolveColumns(c.scratch, c.cx, w, h, f.redGreen);
+  convolveRows(c.cz, c.scratch, w, h, f.blueYellow1);
+  convolveColumns(c.scratch, c.cz1, w, h, f.blueYellow1);
+  convolveRows(c.cz, c.scratch, w, h, f.blueYellow2);
+  convolveColumns(c.scratch, c.cz, w, h, f.blueYellow2);  // cz now holds the second term, cz1 the first
+}
+
 std::vector<glm::vec3> filterYcxcz(const std::vector<glm::vec3>& ycxcz, uint32_t w, uint32_t h, const SpatialFilters& f) {
   const size_t n = static_cast<size_t>(w) * h;
   if (ycxcz.size() != n) throw std::invalid_argument("FLIP: image buffer does not match its dimensions");
-  std::vector<float> y(n), cx(n), cz(n);
-  for (size_t i = 0; i < n; ++i) {
-    y[i] = ycxcz[i].x;
-    cx[i] = ycxcz[i].y;
-    cz[i] = ycxcz[i].z;
-  }
-  const std::vector<float> fy = separable(y, w, h, f.achromatic, f.achromatic);
-  const std::vector<float> fcx = separable(cx, w, h, f.redGreen, f.redGreen);
-  const std::vector<float> fcz1 = separable(cz, w, h, f.blueYellow1, f.blueYellow1);
-  const std::vector<float> fcz2 = separable(cz, w, h, f.blueYellow2, f.blueYellow2);
+  ColourPlanes c;
+  c.y.resize(n), c.cx.resize(n), c.cz.resize(n);
+  for (size_t i = 0; i < n; ++i) c.y[i] = ycxcz[i].x, c.cx[i] = ycxcz[i].y, c.cz[i] = ycxcz[i].z;
+  filterPlanes(c, w, h, f);
   std::vector<glm::vec3> out(n);
-  for (size_t i = 0; i < n; ++i) out[i] = {fy[i], fcx[i], fcz1[i] + fcz2[i]};
+  for (size_t i = 0; i < n; ++i) out[i] = c.filtered(i);
   return out;
 }
 
@@ -187,28 +190,33 @@ FeatureFilters featureFilters(float ppd) {
   return f;
 }
 
-FeatureMaps detectFeatures(const std::vector<float>& lum, uint32_t w, uint32_t h, const FeatureFilters& f) {
+void detectFeatures(FeaturePlanes& p, uint32_t w, uint32_t h, const FeatureFilters& f) {
   const size_t n = static_cast<size_t>(w) * h;
-  if (lum.size() != n) throw std::invalid_argument("FLIP: image buffer does not match its dimensions");
-  // x pass: first and second derivative along x, Gaussian along x (for the y derivatives);
-  // y pass: Gaussian along y for the x derivatives, derivatives along y of the Gaussian-filtered rows.
-  std::vector<float> dxRows, ddxRows, gRows;
-  convolveRows(lum, dxRows, w, h, f.firstDerivative);
-  convolveRows(lum, ddxRows, w, h, f.secondDerivative);
-  convolveRows(lum, gRows, w, h, f.gaussian);
-  std::vector<float> dx, ddx, dy, ddy;
-  convolveColumns(dxRows, dx, w, h, f.gaussian);
-  convolveColumns(ddxRows, ddx, w, h, f.gaussian);
-  convolveColumns(gRows, dy, w, h, f.firstDerivative);
-  convolveColumns(gRows, ddy, w, h, f.secondDerivative);
-  FeatureMaps m;
-  m.edge.resize(n);
-  m.point.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    m.edge[i] = std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]);
-    m.point[i] = std::sqrt(ddx[i] * ddx[i] + ddy[i] * ddy[i]);
-  }
-  return m;
+  if (p.luminance.size() != n) throw std::invalid_argument("FLIP: image buffer does not match its dimensions");
+  // x derivatives: along x, then the Gaussian along y; y derivatives: the Gaussian along x, then
+  // along y. Edge and point hold dx and dy until their magnitude replaces them; the luminance,
+  // read last by the second-derivative row pass, then takes ddx.
+  convolveRows(p.luminance, p.scratch, w, h, f.firstDerivative);
+  convolveColumns(p.scratch, p.edge, w, h, f.gaussian);  // dx
+  convolveRows(p.luminance, p.scratch, w, h, f.gaussian);
+  convolveColumns(p.scratch, p.point, w, h, f.firstDerivative);  // dy
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) p.edge[i] = std::sqrt(p.edge[i] * p.edge[i] + p.point[i] * p.point[i]);
+  });
+  convolveColumns(p.scratch, p.point, w, h, f.secondDerivative);  // ddy, from the same Gaussian rows
+  convolveRows(p.luminance, p.scratch, w, h, f.secondDerivative);
+  convolveColumns(p.scratch, p.luminance, w, h, f.gaussian);  // ddx
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i)
+      p.point[i] = std::sqrt(p.luminance[i] * p.luminance[i] + p.point[i] * p.point[i]);
+  });
+}
+
+FeatureMaps detectFeatures(const std::vector<float>& lum, uint32_t w, uint32_t h, const FeatureFilters& f) {
+  FeaturePlanes p;
+  p.luminance = lum;
+  detectFeatures(p, w, h, f);
+  return {std::move(p.edge), std::move(p.point)};
 }
 
 }  // namespace sb::flip

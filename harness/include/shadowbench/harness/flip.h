@@ -130,6 +130,15 @@ SpatialFilters spatialFilters(float pixelsPerDegree);
 std::vector<glm::vec3> filterYcxcz(const std::vector<glm::vec3>& ycxcz, uint32_t width, uint32_t height,
                                    const SpatialFilters& f);
 
+// The same on planes the caller keeps between calls (flipErrorMap reuses them): y, cx and cz in,
+// filtered in place; the blue-yellow channel's two terms end in cz1 and cz. Bit-identical to
+// filterYcxcz.
+struct ColourPlanes {
+  std::vector<float> y, cx, cz, cz1, scratch;
+  glm::vec3 filtered(size_t i) const { return {y[i], cx[i], cz1[i] + cz[i]}; }
+};
+void filterPlanes(ColourPlanes& planes, uint32_t width, uint32_t height, const SpatialFilters& f);
+
 // The feature detectors, separated: a Gaussian (sigma = 0.5 w ppd, radius ceil(3 sigma))
 // summing to 1, its first derivative and its second derivative, each of those with positive weights
 // summing to 1 and negative weights to -1. The 2-D edge kernel is firstDerivative(x) gaussian(y).
@@ -146,6 +155,12 @@ struct FeatureMaps {
   std::vector<float> edge, point;
 };
 FeatureMaps detectFeatures(const std::vector<float>& luminance, uint32_t width, uint32_t height, const FeatureFilters& f);
+
+// The same on planes the caller keeps: luminance in (overwritten), edge and point out.
+struct FeaturePlanes {
+  std::vector<float> luminance, edge, point, scratch;
+};
+void detectFeatures(FeaturePlanes& planes, uint32_t width, uint32_t height, const FeatureFilters& f);
 
 // Luminance normalised to [0, 1] from YCxCz: (Y + 16) / 116 (the paper's erratum: 116, not 100).
 float normalisedLuminance(glm::vec3 ycxcz);
