@@ -45,6 +45,10 @@ foreach(phase 1 2)
     sb_compile_shader(shadow_query_p${phase}_l${light}_comp shadow_query.comp SB_PHASE=${phase} SB_LIGHT_TYPE=${light}u)
   endforeach()
 endforeach()
+# renderer_bench's floor: the same phase-1 rays and nothing else (ShadowTracing::Minimal).
+foreach(light 0 1 2 3)
+  sb_compile_shader(shadow_min_l${light}_rgen shadow.rgen SB_PHASE=1 SB_LIGHT_TYPE=${light}u SB_MINIMAL=1)
+endforeach()
 
 set(SB_EMBEDDED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_spirv.cpp)
 # A list would split the command line at its semicolons; pass it joined with commas.

@@ -46,6 +46,30 @@ vec3 shadingPosition(uvec2 pixel, uint idx) {
   return frame.eye.xyz + r.xyz / r.w;
 }
 
+#ifdef SB_MINIMAL
+// renderer_bench's floor for this pass (BM_ShadowPassMinimal, ShadowTracing::Minimal): the same phase-1
+// rays through the same hit groups and payload, and nothing else. No culling (a pixel facing away or
+// out of reach still samples; below-horizon samples are dropped as phase 1 drops them), no
+// adaptivity, no counters, no retrace, no hitT, rays, phase-1 or position writes: V alone.
+void shadowPixel(uvec2 pixel) {
+  uint idx = pixel.y * frame.width + pixel.x;
+  vec4 nc = normals[idx];
+  if (nc.w == 0.0) return;
+  vec3 p = shadingPosition(pixel, idx);
+  vec3 n = nc.xyz;
+  ShadowLight L = currentLight();
+  vec3 origin = offsetRayOrigin(p, n, frame.normalOffset);
+  uint seed = pixelSeed(pixel, frame.tileSize, frame.frameIndex, frame.seedFrameIndex, frame.seedBase);
+  float sum = 0.0;
+  for (uint i = 0u; i < frame.raysPerPixel; ++i) {
+    ShadowRay r = sampleLight(L, p, n, randomSquare(seed, i));
+    if (r.tMax < 0.0) continue;
+    ShadowPayload hit = traceShadow(origin, r.direction, r.tMax);
+    sum += hit.visibility;
+  }
+  visibility[pc.light * frame.width * frame.height + idx] = sum / float(frame.raysPerPixel);
+}
+#else
 void shadowPixel(uvec2 pixel) {
   uint idx = pixel.y * frame.width + pixel.x;
   uint plane = pc.light * frame.width * frame.height + idx;
@@ -105,6 +129,7 @@ void shadowPixel(uvec2 pixel) {
   rays[plane] = float(frame.raysPerPixel);
   phase1[plane] = vec2(v, nearest);
 }
+#endif  // SB_MINIMAL
 #else
 // Phase 2: extra rays where the neighbourhood disagrees. One more ray when one criterion fires
 // (visibility range above visibilityThreshold, or hitT spread above hitTThreshold relative to the

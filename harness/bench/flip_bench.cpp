@@ -47,6 +47,23 @@ void BM_FlipErrorMap(benchmark::State& state) {
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
+// What the harness evaluates: visibility as grey (greyFromLinear), a penumbra ramp against a noisy
+// one-ray-per-pixel estimate of it.
+void BM_FlipErrorMapGrey(benchmark::State& state) {
+  const auto w = static_cast<uint32_t>(state.range(0)), h = static_cast<uint32_t>(state.range(1));
+  std::vector<float> truth(static_cast<size_t>(w) * h), estimate(truth.size());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (size_t i = 0; i < truth.size(); ++i) {
+    truth[i] = std::clamp(static_cast<float>(i % w) / static_cast<float>(w) * 3.0f - 1.0f, 0.0f, 1.0f);
+    estimate[i] = u(rng) < truth[i] ? 1.0f : 0.0f;
+  }
+  const sb::RgbImage reference = sb::greyFromLinear(truth, w, h), test = sb::greyFromLinear(estimate, w, h);
+  for (auto _ : state) benchmark::DoNotOptimize(sb::flipErrorMap(reference, test));
+  state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FlipErrorMapGrey)->Args({320, 180})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK(BM_FlipErrorMap)->Args({640, 360, 0})->Args({640, 360, 1})->Args({1920, 1080, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -6,6 +6,9 @@
 #include <glm/common.hpp>
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -25,11 +28,26 @@ void checkImage(const RgbImage& image, const char* which) {
     throw std::invalid_argument(std::string("FLIP: the ") + which + " image's buffer does not match its dimensions");
 }
 
-// Pixels on every core: each pixel's value is computed alone, so the map is the same on any thread.
-template <class F>
-void forEachPixel(size_t n, F&& f) {
+// Pixels on every core, each computed alone, so the map is the same on any thread; for a per-pixel
+// function of N floats that is pure: where a pixel's inputs have the bits
+// of the previous pixel's in its range, the previous result is the result (a flat lit, umbra or
+// background area of a shadow image, where every filter window holds one value, filters to the same
+// bits pixel after pixel). A range starts with no previous pixel, so any split gives the same map.
+template <size_t N, class Inputs, class F>
+void forEachPixelReusing(size_t n, Inputs&& inputs, F&& f, std::vector<float>& out) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) f(i);
+    std::array<float, N> last{};
+    float lastResult = 0.0f;
+    bool have = false;
+    for (size_t i = r.begin(); i < r.end(); ++i) {
+      const std::array<float, N> in = inputs(i);
+      if (!have || std::memcmp(in.data(), last.data(), sizeof(in)) != 0) {
+        lastResult = f(in);
+        last = in;
+        have = true;
+      }
+      out[i] = lastResult;
+    }
   });
 }
 
@@ -75,14 +93,28 @@ WorkPool& workPool() {
 void toPlanes(const RgbImage& image, ImageWork& w) {
   const size_t n = image.pixelCount();
   for (std::vector<float>* p : {&w.colour.y, &w.colour.cx, &w.colour.cz, &w.features.luminance}) p->resize(n);
-  forEachPixel(n, [&](size_t i) {
-    glm::vec3 encoded(image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]);
-    glm::vec3 linear = glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
-    const glm::vec3 c = flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
-    w.colour.y[i] = c.x;
-    w.colour.cx[i] = c.y;
-    w.colour.cz[i] = c.z;
-    w.features.luminance[i] = flip::normalisedLuminance(c);
+  auto convert = [](glm::vec3 encoded) {
+    // Grey (the harness's visibility images): one transfer-function pow for the three channels.
+    // The same bits in give the same bits out, so this is the three-channel result exactly.
+    const uint32_t r = std::bit_cast<uint32_t>(encoded.x);
+    const glm::vec3 linear = r == std::bit_cast<uint32_t>(encoded.y) && r == std::bit_cast<uint32_t>(encoded.z)
+                                 ? glm::vec3(glm::clamp(flip::srgbToLinear(encoded.x), 0.0f, 1.0f))
+                                 : glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
+    return flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& range) {
+    // As in forEachPixelReusing: a run of equal pixels converts once.
+    const float* last = nullptr;
+    glm::vec3 c{};
+    for (size_t i = range.begin(); i < range.end(); ++i) {
+      const float* px = &image.rgb[3 * i];
+      if (!last || std::memcmp(px, last, 3 * sizeof(float)) != 0) c = convert({px[0], px[1], px[2]});
+      last = px;
+      w.colour.y[i] = c.x;
+      w.colour.cx[i] = c.y;
+      w.colour.cz[i] = c.z;
+      w.features.luminance[i] = flip::normalisedLuminance(c);
+    }
   });
 }
 
@@ -136,12 +168,18 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   const float cmax = flip::maxColorError();
 
   std::vector<float> error(reference.pixelCount());
-  forEachPixel(error.size(), [&](size_t i) {
-    const float color = flip::colorError(ref.colour.filtered(i), tst.colour.filtered(i), cmax);
-    const float feature = flip::featureDifference(ref.features.edge[i], tst.features.edge[i], ref.features.point[i],
-                                                  tst.features.point[i]);
-    error[i] = flip::combine(color, feature);
-  });
+  forEachPixelReusing<10>(
+      error.size(),
+      [&](size_t i) {
+        const glm::vec3 a = ref.colour.filtered(i), b = tst.colour.filtered(i);
+        return std::array<float, 10>{a.x, a.y, a.z, b.x, b.y, b.z, ref.features.edge[i], tst.features.edge[i],
+                                     ref.features.point[i], tst.features.point[i]};
+      },
+      [&](const std::array<float, 10>& v) {
+        const float color = flip::colorError({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, cmax);
+        return flip::combine(color, flip::featureDifference(v[6], v[7], v[8], v[9]));
+      },
+      error);
   return error;
 }
 

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -29,12 +30,23 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Renderer& renderer() {
-  static std::unique_ptr<Renderer> r = [] {
+Renderer& renderer(ShadowTracing tracing = ShadowTracing::Pipeline) {
+  auto make = [](ShadowTracing t) {
     const char* d = std::getenv("SHADOWBENCH_DEVICE");
-    return std::make_unique<Renderer>(RendererOptions{d ? d : "", false});
-  }();
-  return *r;
+    return std::make_unique<Renderer>(RendererOptions{d ? d : "", false, t});
+  };
+  static std::unique_ptr<Renderer> pipeline = make(ShadowTracing::Pipeline);
+  if (tracing == ShadowTracing::Pipeline) return *pipeline;
+  static std::unique_ptr<Renderer> minimal = make(ShadowTracing::Minimal);
+  return *minimal;
+}
+
+Scenario parseBench(const Json& scenario) {
+  Json suite = {{"scenarios", Json::array({scenario})}};
+  Diagnostics d;
+  Suite parsed = parseSuiteText(suite.dump(), "bench.json", SHADOWBENCH_SOURCE_DIR "/suites", d);
+  if (!d.empty()) throw std::runtime_error(d.items().front().str());
+  return parsed.scenarios.at(0);
 }
 
 // cells > 0: the grazing ground with that many cells a side (2 cells^2 triangles) and 16 posts, where
@@ -57,16 +69,11 @@ Scenario benchScenario(int cells, int size, bool alphaTested) {
             {"camera", camera},
             {"lights", Json::array({sun})},
             {"geometry", Json::array({geometry})}};
-  Json suite = {{"scenarios", Json::array({s})}};
-  Diagnostics d;
-  Suite parsed = parseSuiteText(suite.dump(), "bench.json", SHADOWBENCH_SOURCE_DIR "/suites", d);
-  if (!d.empty()) throw std::runtime_error(d.items().front().str());
-  return parsed.scenarios.at(0);
+  return parseBench(s);
 }
 
-// Args: ground cells per side (2 cells^2 triangles), resolution, alpha-tested (0/1).
-void BM_ShadowPass(benchmark::State& state) {
-  Scenario s = benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0);
+// The shadow pass's GPU time of scenario `s`'s frame 0, per iteration, with its rays.
+void timeShadowPass(benchmark::State& state, const Scenario& s) {
   Scene scene = buildScene(s);
   // Warm-up: first dispatch compiles pipelines; first AS build goes into fresh memory.
   for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
@@ -93,7 +100,99 @@ void BM_ShadowPass(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["rays/frame"] = static_cast<double>(rays) / static_cast<double>(state.iterations());
   state.counters["blocked"] = blocked;
+}
+
+// Args: ground cells per side (2 cells^2 triangles), resolution, alpha-tested (0/1).
+void BM_ShadowPass(benchmark::State& state) {
+  timeShadowPass(state, benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0));
   state.SetLabel(state.range(2) ? "alpha-tested" : "opaque");
+}
+
+// The same frame through the minimal raygen (ShadowTracing::Minimal, shadow_common.glsl): the pass's
+// rays through the same hit groups and payload, without culling, adaptivity or bookkeeping. Its rays
+// are counted on the CPU with the shared code (every covered pixel's samples above the horizon); the
+// pass's own count is beside it, so a difference in work shows (facing-away pixels near grazing
+// whose sample still clears the horizon).
+void BM_ShadowPassMinimal(benchmark::State& state) {
+  Scenario s = benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0);
+  Scene scene = buildScene(s);
+  const FrameResult full = renderer().renderFrame(s, scene, 0);
+  const shared::ShadowLight light = toShadowLight(s.lights[0].at(0.0));
+  uint64_t minimalRays = 0;
+  for (uint32_t y = 0; y < full.height; ++y)
+    for (uint32_t x = 0; x < full.width; ++x) {
+      const size_t p = static_cast<size_t>(y) * full.width + x;
+      if (full.coverage[p] == 0.0f) continue;
+      const uint32_t seed = shared::pixelSeed(glm::uvec2(x, y), std::max(s.renderer.tileSize, 1u), 0, s.renderer.seedFrameIndex ? 1u : 0u, s.seeds.base);
+      if (shared::sampleLight(light, full.position[p], full.normal[p], shared::randomSquare(seed, 0)).tMax >= 0.0f) ++minimalRays;
+    }
+  Renderer& minimal = renderer(ShadowTracing::Minimal);
+  for (int i = 0; i < 2; ++i) minimal.renderFrame(s, scene, 0);
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const double ms = minimal.renderFrame(s, scene, 0).passMs["shadows"];
+    state.SetIterationTime(ms * 1e-3);
+    seconds += ms * 1e-3;
+  }
+  state.counters["Mrays/s"] = seconds > 0 ? static_cast<double>(minimalRays) * state.iterations() / seconds * 1e-6 : 0.0;
+  state.counters["rays/frame"] = static_cast<double>(minimalRays);
+  state.counters["pass rays/frame"] = static_cast<double>(full.counters.raysTraced);
+  state.counters["triangles"] = static_cast<double>(full.counters.triangles);
+  state.SetLabel(std::string(state.range(2) ? "alpha-tested" : "opaque") + ", minimal raygen");
+}
+
+// Scaling, one quantity at a time from one base (docs/performance.md, "Scaling"): a 256x256 view of
+// the 32-cell grazing ground under one sun with one ray a pixel, then
+// - resolution: 128 to 1024 a side;
+// - triangles: ground cells 16 to 512 a side (512 to 524k triangles, plus 16 posts);
+// - lights: 1 to 8 suns, each its own dispatch and rays;
+// - translucent layers: 0 to 4 panes over the whole view (translucent_panes), every ray crossing each;
+// - rays per pixel: 1 to 16.
+Json scalingBase(int size, int cells) {
+  return {{"name", "bench"},
+          {"description", "shadow-pass scaling"},
+          {"resolution", {size, size}},
+          {"frames", 1},
+          {"camera", {{"eye", {0, 6, 14}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}}},
+          {"lights", Json::array({Json{{"type", "directional"}, {"direction", {0.5, -0.6, -0.6}}, {"angular_diameter_deg", 1}}})},
+          {"geometry", Json::array({Json{{"procedural", "grazing_ground"},
+                                         {"params", {{"size", 40}, {"cells", cells}, {"posts", 16}, {"post_spacing", 2.0}}}}})}};
+}
+
+void BM_ShadowPassByResolution(benchmark::State& state) {
+  timeShadowPass(state, parseBench(scalingBase(static_cast<int>(state.range(0)), 32)));
+}
+
+void BM_ShadowPassByTriangles(benchmark::State& state) {
+  timeShadowPass(state, parseBench(scalingBase(256, static_cast<int>(state.range(0)))));
+}
+
+void BM_ShadowPassByLights(benchmark::State& state) {
+  Json s = scalingBase(256, 32);
+  Json lights = Json::array();
+  for (int i = 0; i < state.range(0); ++i)  // suns around the sky, each casting its own shadows
+    lights.push_back({{"type", "directional"}, {"direction", {0.5 * std::cos(0.8 * i), -0.6, 0.5 * std::sin(0.8 * i)}}, {"angular_diameter_deg", 1}});
+  s["lights"] = lights;
+  timeShadowPass(state, parseBench(s));
+}
+
+void BM_ShadowPassByLayers(benchmark::State& state) {
+  Json s = scalingBase(256, 32);
+  s["camera"] = {{"eye", {0, 9, 6}}, {"target", {0, 0, 0}}, {"fov_y_deg", 40}};
+  s["lights"] = Json::array({Json{{"type", "directional"}, {"direction", {0, -1, 0}}, {"angular_diameter_deg", 1}}});
+  // Pane i covers x from x_start + 40 i to x_start + 40 layers = 25: with x_start = -15 - 40 (layers - 1)
+  // every pane starts left of x = -15, so over the view (|x| < 5) each ray crosses all of them.
+  const double layers = static_cast<double>(state.range(0));
+  s["geometry"] = Json::array({Json{{"procedural", "translucent_panes"},
+                                    {"params", {{"layers", state.range(0)}, {"x_start", -15 - 40 * std::max(0.0, layers - 1)}, {"step", 40},
+                                                {"pane_half_depth", 40}, {"pane_low", 1}, {"pane_high", 3}, {"ground_size", 80}}}}});
+  timeShadowPass(state, parseBench(s));
+}
+
+void BM_ShadowPassByRaysPerPixel(benchmark::State& state) {
+  Json s = scalingBase(256, 32);
+  s["renderer"] = {{"rays_per_pixel", state.range(0)}};
+  timeShadowPass(state, parseBench(s));
 }
 
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU.
@@ -208,8 +307,14 @@ void grid(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_ShadowPass)->Apply(grid)->Iterations(20);  // frames are short (1-10 ms on lavapipe): enough for a stable mean
+BENCHMARK(BM_ShadowPassMinimal)->Apply(grid)->Iterations(20);
 BENCHMARK(BM_EmbreeOneRay)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_EmbreePacket16)->Apply(grid)->Iterations(10);
+BENCHMARK(BM_ShadowPassByResolution)->ArgName("res")->RangeMultiplier(2)->Range(128, 1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ShadowPassByTriangles)->ArgName("cells")->RangeMultiplier(2)->Range(16, 512)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ShadowPassByLights)->ArgName("lights")->RangeMultiplier(2)->Range(1, 8)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ShadowPassByLayers)->ArgName("layers")->DenseRange(0, 4)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ShadowPassByRaysPerPixel)->ArgName("rpp")->RangeMultiplier(2)->Range(1, 16)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_AccelBuild)->ArgNames({"cells", "rebuild"})->ArgsProduct({{32, 256, 0}, {0, 1}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(8);
 }  // namespace
 }  // namespace sb

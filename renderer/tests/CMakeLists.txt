@@ -10,6 +10,7 @@ add_executable(renderer_tests
   test_frame_graph.cpp
   test_far_from_origin.cpp
   test_ray_query.cpp
+  test_minimal_raygen.cpp
   test_staging.cpp
   test_denoise.cpp
   test_settings.cpp

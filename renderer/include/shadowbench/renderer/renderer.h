@@ -16,8 +16,11 @@ namespace sb {
 
 // How the shadow pass traces its rays: the ray-tracing pipeline (raygen, anyhit and miss shaders; the
 // main path), or ray queries from compute shaders (VK_KHR_ray_query; an optional variant that gives the
-// same results, for devices and drivers where it is the faster or the only working path).
-enum class ShadowTracing : uint8_t { Pipeline, RayQuery };
+// same results, for devices and drivers where it is the faster or the only working path). Minimal is
+// renderer_bench's floor, not a renderer: the pipeline's phase-1 rays through the same hit groups with
+// no culling, adaptivity or bookkeeping, and V the only buffer written (hitT, rays and counters are
+// left as they were); adaptive scenarios are refused. Nothing but the benchmark selects it.
+enum class ShadowTracing : uint8_t { Pipeline, RayQuery, Minimal };
 
 struct RendererOptions {
   std::string device;  // a name substring or an index into listDevices(); empty: best available

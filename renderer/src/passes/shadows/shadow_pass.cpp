@@ -47,7 +47,10 @@ ShadowPass::ShadowPass(const vk::Device& device, const vk::FrameDescriptors& des
   vk::RayTracingPipelineDesc d;
   for (uint32_t phase = 1; phase <= 2; ++phase) {
     for (uint32_t light = 0; light < kLightTypes; ++light) {
-      d.raygen.push_back("shadow_p" + std::to_string(phase) + "_l" + std::to_string(light) + "_rgen");
+      // Minimal has phase 1 alone: groups 0..3, which raygenGroup gives for phase 1.
+      if (tracing == ShadowTracing::Minimal && phase == 2) continue;
+      d.raygen.push_back(tracing == ShadowTracing::Minimal ? "shadow_min_l" + std::to_string(light) + "_rgen"
+                                                           : "shadow_p" + std::to_string(phase) + "_l" + std::to_string(light) + "_rgen");
     }
   }
   d.miss = {"shadow_rmiss"};
@@ -74,6 +77,9 @@ void ShadowPass::resize(uint32_t width, uint32_t height, uint32_t lights) {
 }
 
 void ShadowPass::prepare(FrameContext& frame) {
+  // Before anything is recorded, so that a refused frame leaves no command buffer half written.
+  if (frame.scenario.renderer.adaptive.enabled && mTracing == ShadowTracing::Minimal)
+    throw RenderError("scenario '" + frame.scenario.name + "': the minimal shadow raygen (renderer_bench) traces phase 1 only, and renderer.adaptive.enabled is true");
   resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lightTypes.size()));
   vk::FrameDescriptors& d = frame.descriptors;
   d.bindBuffer(shared::kBindPosition, mPosition);
@@ -117,7 +123,7 @@ void ShadowPass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vkCmdFillBuffer(cmd, mCounters.handle(), 0, VK_WHOLE_SIZE, 0);
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     mStage, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  if (mTracing == ShadowTracing::Pipeline) vkCmdBindPipeline(cmd, point, mPipeline->handle());
+  if (mTracing != ShadowTracing::RayQuery) vkCmdBindPipeline(cmd, point, mPipeline->handle());
   mDescriptors.bind(cmd, point);
   for (uint32_t i = 0; i < lightTypes.size(); ++i) trace(cmd, 1, lightTypes[i], i);
   if (adaptive) {

@@ -43,7 +43,7 @@ class ShadowPass final : public FramePass {
   const vk::FrameDescriptors& mDescriptors;
   ShadowTracing mTracing;
   VkPipelineStageFlags2 mStage;  // where the shadow shaders run: ray tracing or compute
-  std::unique_ptr<vk::RayTracingPipeline> mPipeline;  // ShadowTracing::Pipeline
+  std::unique_ptr<vk::RayTracingPipeline> mPipeline;  // ShadowTracing::Pipeline and Minimal
   std::unique_ptr<vk::ShaderBindingTable> mSbt;
   std::vector<std::unique_ptr<vk::ComputePipeline>> mQueries;  // ShadowTracing::RayQuery, by raygenGroup
   uint32_t mWidth = 0, mHeight = 0, mLights = 0;
