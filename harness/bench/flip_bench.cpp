@@ -38,6 +38,9 @@ void BM_FlipErrorMap(benchmark::State& state) {
   const int threads = state.range(2) ? static_cast<int>(std::thread::hardware_concurrency()) : 1;
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   const sb::RgbImage reference = image(w, h, 0.0f, 0.0f, 1), test = image(w, h, 0.004f, 0.03f, 2);
+  // What one evaluation needs beyond its inputs: the planes flipErrorMap keeps, and the map.
+  const std::vector<float> first = sb::flipErrorMap(reference, test);
+  state.counters["evaluation_MB"] = static_cast<double>(sb::flipRetainedBytes() + first.size() * sizeof(float)) / 1e6;
   for (auto _ : state) benchmark::DoNotOptimize(sb::flipErrorMap(reference, test));
   state.counters["threads"] = threads;
   // The process's peak resident memory so far: run one case alone (--benchmark_filter) to read what

@@ -77,6 +77,16 @@ class WorkPool {
     std::lock_guard<std::mutex> lock(mMutex);
     mFree.push_back(std::move(w));
   }
+  size_t bytes() {
+    std::lock_guard<std::mutex> lock(mMutex);
+    size_t total = 0;
+    for (const auto& w : mFree)
+      for (const ImageWork* i : {&w->reference, &w->test})
+        for (const std::vector<float>* p : {&i->colour.y, &i->colour.cx, &i->colour.cz, &i->colour.cz1, &i->colour.scratch,
+                                            &i->features.luminance, &i->features.edge, &i->features.point, &i->features.scratch})
+          total += p->capacity() * sizeof(float);
+    return total;
+  }
 
  private:
   std::mutex mMutex;
@@ -131,6 +141,8 @@ void runImage(const RgbImage& image, ImageWork& w, uint32_t width, uint32_t heig
 }
 
 }  // namespace
+
+size_t flipRetainedBytes() { return workPool().bytes(); }
 
 RgbImage greyFromLinear(const std::vector<float>& linear, uint32_t width, uint32_t height) {
   RgbImage image{width, height, {}};

@@ -49,6 +49,10 @@ RgbImage greyFromLinear(const std::vector<float>& linear, uint32_t width, uint32
 // size or their buffers do not match their dimensions.
 std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test, const FlipOptions& o = {});
 
+// The bytes of the planes flipErrorMap keeps between calls (eight per image and call in flight, of
+// the largest size seen): what an evaluation needs beyond its two inputs and the map it returns.
+size_t flipRetainedBytes();
+
 // Pooled values of an error map, as the FLIP tool reports them.
 struct FlipPool {
   size_t count = 0;
