@@ -70,16 +70,22 @@ void shadowPixel(uvec2 pixel) {
   visibility[pc.light * frame.width * frame.height + idx] = sum / float(frame.raysPerPixel);
 }
 #else
-void shadowPixel(uvec2 pixel) {
-  uint idx = pixel.y * frame.width + pixel.x;
-  uint plane = pc.light * frame.width * frame.height + idx;
-  vec4 nc = normals[idx];
+void noRays(uint plane) {
   visibility[plane] = 0.0;
   hitT[plane] = kNoBlocker;
   rays[plane] = 0.0;
   phase1[plane] = vec2(-1.0, kNoBlocker);
+}
+
+void shadowPixel(uvec2 pixel) {
+  uint idx = pixel.y * frame.width + pixel.x;
+  uint plane = pc.light * frame.width * frame.height + idx;
+  vec4 nc = normals[idx];
+  // A pixel without rays writes V 0, no blocker and no rays; one with rays writes its results once, at
+  // the end (every buffer element is written exactly once: on lavapipe a store costs).
   if (nc.w == 0.0) {  // no surface: V = 0 by definition, nothing to trace
     positions[idx] = vec4(0.0);
+    noRays(plane);
     return;
   }
   vec3 p = shadingPosition(pixel, idx);
@@ -89,6 +95,7 @@ void shadowPixel(uvec2 pixel) {
   uint reason = skipReason(L, p, n);
   if (reason != 0u) {  // the talk's "no rays for pixels that face away" (and out of range / cone)
     atomicAdd(counters[pc.light * kCounterCount + reason], 1u);
+    noRays(plane);
     return;
   }
   vec3 origin = offsetRayOrigin(p, n, frame.normalOffset);
