@@ -3,8 +3,8 @@
 # mount namespace (no rights needed; exit 77, skipped, where the kernel allows no user namespace).
 # `ulimit -f` cannot stand in here: lavapipe's device memory is a memfd, which RLIMIT_FSIZE caps too,
 # and lavapipe dies of SIGBUS on its first allocation past the limit. A first run writes the folder;
-# the disk is then filled to within two pages, enough for the previews and junit.xml, not for
-# report.json, report.html or benchmark.json. The second run passes its scenario, says which file it
+# the disk is then filled to within the largest preview's pages and one more, enough for the previews
+# and junit.xml, not for report.json, report.html or benchmark.json. The second run passes its scenario, says which file it
 # could not write and why, when it happens and at the end, exits 3, and leaves those three files
 # byte for byte the first run's, junit.xml whole, and no temporary. docs/reliability.md, "Faults:
 # cache and writes".
@@ -27,8 +27,18 @@ declare -A before
 for f in report.json report.html benchmark.json; do before[$f]=$(sha256sum <"$out/$f"); done
 
 page=4096
+# Each file is rewritten through a temporary beside it, so the free space must hold the largest of the
+# previews and junit.xml once more: that, and a page, is left free; report.json must not fit in it.
+pages() { echo $((($(stat -c %s "$1") + page - 1) / page)); }
+largest=0
+for f in "$out"/smoke/penumbra-straight-edge/*.png "$out/junit.xml"; do
+  n=$(pages "$f")
+  ((n > largest)) && largest=$n
+done
+slack=$((largest + 1))
+(($(pages "$out/report.json") > slack)) || fail "report.json ($(pages "$out/report.json") pages) fits in the $slack pages left free: the test cannot fill the disk between them"
 avail=$(df --output=avail -B1 "$out" | tail -n 1)
-dd if=/dev/zero of="$out/filler" bs=$page count=$(((avail - 2 * page) / page)) status=none 2>/dev/null || true
+dd if=/dev/zero of="$out/filler" bs=$page count=$(((avail - slack * page) / page)) status=none 2>/dev/null || true
 
 set +e
 "$sb" "${args[@]}" >"$work/full.log" 2>&1

@@ -7,14 +7,7 @@ namespace {
 
 using test::Json;
 
-Renderer& minimalRenderer() {
-  static std::unique_ptr<Renderer> r = [] {
-    RendererOptions o{"", true};
-    o.shadowTracing = ShadowTracing::Minimal;
-    return std::make_unique<Renderer>(o);
-  }();
-  return *r;
-}
+Renderer& minimalRenderer() { return test::renderer(ShadowTracing::Minimal); }
 
 TEST(MinimalRaygen, TracesThePassRaysWhereNoPixelIsCulled) {
   Json sun = Json::array({Json{{"type", "directional"}, {"direction", {0.2, -1, 0.1}}, {"angular_diameter_deg", 6}}});
@@ -31,9 +24,7 @@ TEST(MinimalRaygen, TracesThePassRaysWhereNoPixelIsCulled) {
   ASSERT_GT(pass.counters.raysTraced, 0u);
   EXPECT_EQ(minimal.lights.at(0).visibility, pass.lights.at(0).visibility);
   EXPECT_EQ(minimal.counters.raysTraced, 0u) << "the minimal raygen keeps no counters";
-  ValidationCounts v = minimalRenderer().validation();
-  EXPECT_EQ(v.errors + v.warnings, 0u);
-  for (const std::string& m : v.messages) ADD_FAILURE() << m;
+  test::expectNoValidationMessages(minimalRenderer());
 }
 
 TEST(MinimalRaygen, RefusesAdaptiveSampling) {

@@ -9,14 +9,7 @@ namespace {
 
 using test::Json;
 
-Renderer& queryRenderer() {
-  static std::unique_ptr<Renderer> r = [] {
-    RendererOptions o{"", true};
-    o.shadowTracing = ShadowTracing::RayQuery;
-    return std::make_unique<Renderer>(o);
-  }();
-  return *r;
-}
+Renderer& queryRenderer() { return test::renderer(ShadowTracing::RayQuery); }
 
 void expectSame(const Scenario& s) {
   if (!test::renderer().device().rayQuery) GTEST_SKIP() << "the device has no VK_KHR_ray_query";
@@ -36,9 +29,7 @@ void expectSame(const Scenario& s) {
   EXPECT_GT(a.counters.raysTraced, 0u);
   EXPECT_EQ(a.position, b.position);
   test::expectNoValidationMessages();
-  ValidationCounts v = queryRenderer().validation();
-  EXPECT_EQ(v.errors + v.warnings, 0u);
-  for (const std::string& m : v.messages) ADD_FAILURE() << m;
+  test::expectNoValidationMessages(queryRenderer());
 }
 
 TEST(RayQuery, OpaqueBlockerUnderEveryLightTypeMatchesThePipeline) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
 
 namespace sb::test {
@@ -49,8 +50,21 @@ inline Renderer& renderer() {
   return *r;
 }
 
-inline void expectNoValidationMessages() {
-  ValidationCounts v = renderer().validation();
+// A validated renderer that traces its shadows another way (the ray-query variant, the benchmark's
+// minimal raygen), one per way for the test binary.
+inline Renderer& renderer(ShadowTracing tracing) {
+  static std::map<ShadowTracing, std::unique_ptr<Renderer>> made;
+  std::unique_ptr<Renderer>& r = made[tracing];
+  if (!r) {
+    RendererOptions o{"", true};
+    o.shadowTracing = tracing;
+    r = std::make_unique<Renderer>(o);
+  }
+  return *r;
+}
+
+inline void expectNoValidationMessages(const Renderer& r = renderer()) {
+  ValidationCounts v = r.validation();
   EXPECT_EQ(v.errors, 0u);
   EXPECT_EQ(v.warnings, 0u);
   for (const std::string& m : v.messages) ADD_FAILURE() << m;
