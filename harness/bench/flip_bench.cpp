@@ -33,6 +33,10 @@ sb::RgbImage image(uint32_t w, uint32_t h, float shift, float noise, uint32_t se
   return img;
 }
 
+void pixelRate(benchmark::State& state, uint32_t w, uint32_t h) {
+  state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+}
+
 void BM_FlipErrorMap(benchmark::State& state) {
   const auto w = static_cast<uint32_t>(state.range(0)), h = static_cast<uint32_t>(state.range(1));
   const int threads = state.range(2) ? static_cast<int>(std::thread::hardware_concurrency()) : 1;
@@ -48,7 +52,7 @@ void BM_FlipErrorMap(benchmark::State& state) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
-  state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+  pixelRate(state, w, h);
 }
 // What the harness evaluates: visibility as grey (greyFromLinear), a penumbra ramp against a noisy
 // one-ray-per-pixel estimate of it.
@@ -63,7 +67,7 @@ void BM_FlipErrorMapGrey(benchmark::State& state) {
   }
   const sb::RgbImage reference = sb::greyFromLinear(truth, w, h), test = sb::greyFromLinear(estimate, w, h);
   for (auto _ : state) benchmark::DoNotOptimize(sb::flipErrorMap(reference, test));
-  state.counters["Mpixels/s"] = benchmark::Counter(static_cast<double>(w) * h * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+  pixelRate(state, w, h);
 }
 BENCHMARK(BM_FlipErrorMapGrey)->Args({320, 180})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,5 +1,7 @@
 #include "shadowbench/harness/counter_accounting.h"
 
+#include "shadowbench/harness/regions.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,7 +24,7 @@ std::optional<CounterMismatch> counterMismatch(const Scenario& s, const Rendered
   const std::optional<double> total = counter(f, "rays_cast");
   const std::vector<float>* coverage = f.buffers.find(kCoverageChannel);
   if (!total || !coverage) return std::nullopt;
-  const double covered = static_cast<double>(std::count_if(coverage->begin(), coverage->end(), [](float c) { return c > 0.5f; }));
+  const double coveredCount = static_cast<double>(coveredPixels(*coverage));
   // Phase 1 asks one sample per casting pixel with adaptive sampling, rays_per_pixel without
   // (frame_uniforms.cpp); the rest of the rays channel is phase 2's.
   const double phase1PerPixel = s.renderer.adaptive.enabled ? 1.0 : std::max(1.0, static_cast<double>(s.renderer.raysPerPixel));
@@ -50,7 +52,7 @@ std::optional<CounterMismatch> counterMismatch(const Scenario& s, const Rendered
     double skipped = 0.0;
     for (const auto& [reason, code] : kSkipReasons) skipped += counter(f, skipCounterName(reason, light)).value_or(0.0);
     consider(miscount(*cast + *below, asked), "rays_cast" + suffix + " + samples_below_horizon" + suffix + " against the rays channel's sum");
-    consider(miscount(skipped + casting, covered), "skipped pixels + casting pixels of light " + std::to_string(light) + " against covered pixels");
+    consider(miscount(skipped + casting, coveredCount), "skipped pixels + casting pixels of light " + std::to_string(light) + " against covered pixels");
     castSum += *cast;
     phase1Asked += casting * phase1PerPixel;
     phase2Asked += std::max(0.0, asked - casting * phase1PerPixel);

@@ -28,25 +28,25 @@ void checkImage(const RgbImage& image, const char* which) {
     throw std::invalid_argument(std::string("FLIP: the ") + which + " image's buffer does not match its dimensions");
 }
 
-// Pixels on every core, each computed alone, so the map is the same on any thread; for a per-pixel
-// function of N floats that is pure: where a pixel's inputs have the bits
-// of the previous pixel's in its range, the previous result is the result (a flat lit, umbra or
-// background area of a shadow image, where every filter window holds one value, filters to the same
-// bits pixel after pixel). A range starts with no previous pixel, so any split gives the same map.
-template <size_t N, class Inputs, class F>
-void forEachPixelReusing(size_t n, Inputs&& inputs, F&& f, std::vector<float>& out) {
+// Pixels on every core, each computed alone, so the map is the same on any thread. `f` is a pure
+// function of a pixel's N input floats, so where a pixel's inputs have the bits of the previous
+// pixel's in its range, the previous result is the result (a flat lit, umbra or background area of a
+// shadow image, where every filter window holds one value, filters to the same bits pixel after
+// pixel). A range starts with no previous pixel, so any split gives the same map. write(i, result).
+template <size_t N, class Inputs, class F, class Write>
+void forEachPixelReusing(size_t n, Inputs&& inputs, F&& f, Write&& write) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& r) {
     std::array<float, N> last{};
-    float lastResult = 0.0f;
+    decltype(f(last)) result{};
     bool have = false;
     for (size_t i = r.begin(); i < r.end(); ++i) {
       const std::array<float, N> in = inputs(i);
       if (!have || std::memcmp(in.data(), last.data(), sizeof(in)) != 0) {
-        lastResult = f(in);
+        result = f(in);
         last = in;
         have = true;
       }
-      out[i] = lastResult;
+      write(i, result);
     }
   });
 }
@@ -103,29 +103,23 @@ WorkPool& workPool() {
 void toPlanes(const RgbImage& image, ImageWork& w) {
   const size_t n = image.pixelCount();
   for (std::vector<float>* p : {&w.colour.y, &w.colour.cx, &w.colour.cz, &w.features.luminance}) p->resize(n);
-  auto convert = [](glm::vec3 encoded) {
-    // Grey (the harness's visibility images): one transfer-function pow for the three channels.
-    // The same bits in give the same bits out, so this is the three-channel result exactly.
-    const uint32_t r = std::bit_cast<uint32_t>(encoded.x);
-    const glm::vec3 linear = r == std::bit_cast<uint32_t>(encoded.y) && r == std::bit_cast<uint32_t>(encoded.z)
-                                 ? glm::vec3(glm::clamp(flip::srgbToLinear(encoded.x), 0.0f, 1.0f))
-                                 : glm::clamp(flip::srgbToLinear(encoded), 0.0f, 1.0f);
-    return flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
-  };
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096), [&](const tbb::blocked_range<size_t>& range) {
-    // As in forEachPixelReusing: a run of equal pixels converts once.
-    const float* last = nullptr;
-    glm::vec3 c{};
-    for (size_t i = range.begin(); i < range.end(); ++i) {
-      const float* px = &image.rgb[3 * i];
-      if (!last || std::memcmp(px, last, 3 * sizeof(float)) != 0) c = convert({px[0], px[1], px[2]});
-      last = px;
-      w.colour.y[i] = c.x;
-      w.colour.cx[i] = c.y;
-      w.colour.cz[i] = c.z;
-      w.features.luminance[i] = flip::normalisedLuminance(c);
-    }
-  });
+  forEachPixelReusing<3>(
+      n, [&](size_t i) { return std::array<float, 3>{image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]}; },
+      [](const std::array<float, 3>& encoded) {
+        // Grey (the harness's visibility images): one transfer-function pow for the three channels.
+        // The same bits in give the same bits out, so this is the three-channel result exactly.
+        const uint32_t r = std::bit_cast<uint32_t>(encoded[0]);
+        const glm::vec3 linear = r == std::bit_cast<uint32_t>(encoded[1]) && r == std::bit_cast<uint32_t>(encoded[2])
+                                     ? glm::vec3(glm::clamp(flip::srgbToLinear(encoded[0]), 0.0f, 1.0f))
+                                     : glm::clamp(flip::srgbToLinear(glm::vec3(encoded[0], encoded[1], encoded[2])), 0.0f, 1.0f);
+        return flip::xyzToYcxcz(flip::linearRgbToXyz(linear));
+      },
+      [&](size_t i, glm::vec3 c) {
+        w.colour.y[i] = c.x;
+        w.colour.cx[i] = c.y;
+        w.colour.cz[i] = c.z;
+        w.features.luminance[i] = flip::normalisedLuminance(c);
+      });
 }
 
 // The colour pipeline (filtered colours), then the feature pipeline (on the unfiltered luminance), of
@@ -191,7 +185,7 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
         const float color = flip::colorError({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, cmax);
         return flip::combine(color, flip::featureDifference(v[6], v[7], v[8], v[9]));
       },
-      error);
+      [&](size_t i, float e) { error[i] = e; });
   return error;
 }
 

@@ -82,6 +82,12 @@ void convolveColumns(const std::vector<float>& in, std::vector<float>& out, uint
   });
 }
 
+// out = sqrt(a^2 + b^2) per pixel (out may be a or b).
+void magnitude(std::vector<float>& out, const std::vector<float>& a, const std::vector<float>& b) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 16384), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) out[i] = std::sqrt(a[i] * a[i] + b[i] * b[i]);
+  });
+}
 
 void checkPpd(float ppd) {
   if (!(ppd > 0.0f) || !std::isfinite(ppd)) throw std::invalid_argument("FLIP: pixels per degree must be positive and finite");
@@ -200,16 +206,11 @@ void detectFeatures(FeaturePlanes& p, uint32_t w, uint32_t h, const FeatureFilte
   convolveColumns(p.scratch, p.edge, w, h, f.gaussian);  // dx
   convolveRows(p.luminance, p.scratch, w, h, f.gaussian);
   convolveColumns(p.scratch, p.point, w, h, f.firstDerivative);  // dy
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) p.edge[i] = std::sqrt(p.edge[i] * p.edge[i] + p.point[i] * p.point[i]);
-  });
+  magnitude(p.edge, p.edge, p.point);
   convolveColumns(p.scratch, p.point, w, h, f.secondDerivative);  // ddy, from the same Gaussian rows
   convolveRows(p.luminance, p.scratch, w, h, f.secondDerivative);
   convolveColumns(p.scratch, p.luminance, w, h, f.gaussian);  // ddx
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16384), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i)
-      p.point[i] = std::sqrt(p.luminance[i] * p.luminance[i] + p.point[i] * p.point[i]);
-  });
+  magnitude(p.point, p.luminance, p.point);
 }
 
 FeatureMaps detectFeatures(const std::vector<float>& lum, uint32_t w, uint32_t h, const FeatureFilters& f) {

@@ -270,7 +270,7 @@ void referenceNoise(const Scenario& s, const Measurements& m, MetricMap& out) {
       const std::vector<float>& cov = r.buffers.at(kCoverageChannel);
       if (!se) continue;
       for (size_t i = 0; i < se->size(); ++i) {
-        if (cov[i] > 0.5f) {
+        if (covered(cov[i])) {
           sum += (*se)[i];
           ++n;
         }
@@ -286,18 +286,18 @@ void referenceNoise(const Scenario& s, const Measurements& m, MetricMap& out) {
 // difference is the largest over lights, reasons and frames. Where both see the same positions
 // (matched mode) the two can differ only at pixels on a cone's or range's very edge.
 void cullingShares(const Scenario& s, const Measurements& m, MetricMap& out) {
-  auto covered = [](const ChannelImage& img) -> std::optional<double> {
+  auto coveredIn = [](const ChannelImage& img) -> std::optional<double> {
     const std::vector<float>* c = img.find(kCoverageChannel);
     if (!c) return std::nullopt;
-    return static_cast<double>(std::count_if(c->begin(), c->end(), [](float v) { return v > 0.5f; }));
+    return static_cast<double>(coveredPixels(*c));
   };
   std::map<std::string, std::vector<double>> shares;
   std::optional<double> largest;
   for (const auto& [k, ref] : m.references) {
     if (k >= m.frames.size()) continue;
     const RenderedFrame& f = m.frames[k];
-    const std::optional<double> refCovered = covered(ref.buffers);
-    const double renderCovered = covered(f.buffers).value_or(refCovered.value_or(0.0));
+    const std::optional<double> refCovered = coveredIn(ref.buffers);
+    const double renderCovered = coveredIn(f.buffers).value_or(refCovered.value_or(0.0));
     if (!refCovered || *refCovered == 0.0 || renderCovered == 0.0) continue;
     for (uint32_t light = 0; light < s.lights.size(); ++light) {
       const std::vector<float>* culled = ref.buffers.find(channelName(LightChannel::Culled, light));

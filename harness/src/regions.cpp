@@ -28,7 +28,7 @@ std::vector<uint8_t> depthEdges(const std::vector<float>& coverage, const std::v
         uint32_t nx = x + static_cast<uint32_t>(dx[k]), ny = y + static_cast<uint32_t>(dy[k]);
         if (nx >= w || ny >= h) continue;
         size_t j = idx(nx, ny);
-        bool a = coverage[i] > 0.5f, b = coverage[j] > 0.5f;
+        bool a = covered(coverage[i]), b = covered(coverage[j]);
         bool jump = a != b || (a && b && std::abs(depth[i] - depth[j]) > relative * std::min(std::abs(depth[i]), std::abs(depth[j])));
         if (jump) edge[i] = edge[j] = 1;
       }
@@ -55,6 +55,10 @@ std::vector<uint8_t> dilate(const std::vector<uint8_t>& in, uint32_t w, uint32_t
 
 }  // namespace
 
+size_t coveredPixels(const std::vector<float>& coverage) {
+  return static_cast<size_t>(std::count_if(coverage.begin(), coverage.end(), covered));
+}
+
 RegionMask regionMask(Region region, const std::vector<float>& v, const std::vector<float>& coverage,
                       const std::vector<float>& depth, uint32_t w, uint32_t h, const RegionOptions& o) {
   RegionMask m;
@@ -62,7 +66,7 @@ RegionMask regionMask(Region region, const std::vector<float>& v, const std::vec
   std::vector<uint8_t> band;
   if (region == Region::DepthEdge) band = dilate(depthEdges(coverage, depth, w, h, o), w, h, o.depthEdgeBand);
   for (size_t i = 0; i < m.inside.size(); ++i) {
-    if (coverage[i] <= 0.5f) continue;
+    if (!covered(coverage[i])) continue;
     bool in = false;
     switch (region) {
       case Region::All: in = true; break;

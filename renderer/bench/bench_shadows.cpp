@@ -108,6 +108,26 @@ void BM_ShadowPass(benchmark::State& state) {
   state.SetLabel(state.range(2) ? "alpha-tested" : "opaque");
 }
 
+// The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU; with `culled`
+// false, those of the minimal raygen, which skips no pixel the pass culls.
+std::vector<reference::OcclusionRay> sameRays(const Scenario& s, const FrameResult& f, bool culled = true) {
+  const shared::ShadowLight light = toShadowLight(s.lights[0].at(0.0));
+  const RendererSettings& r = s.renderer;
+  std::vector<reference::OcclusionRay> rays;
+  for (uint32_t y = 0; y < f.height; ++y) {
+    for (uint32_t x = 0; x < f.width; ++x) {
+      const size_t p = static_cast<size_t>(y) * f.width + x;
+      const glm::vec3 pos = f.position[p], n = f.normal[p];
+      if (f.coverage[p] == 0.0f || (culled && shared::lightReaches(light, pos, n) == 0u)) continue;
+      const uint32_t seed = shared::pixelSeed(glm::uvec2(x, y), std::max(r.tileSize, 1u), f.frame, r.seedFrameIndex ? 1u : 0u, s.seeds.base);
+      const shared::ShadowRay sr = shared::sampleLight(light, pos, n, shared::randomSquare(seed, 0));
+      if (sr.tMax < 0.0f) continue;
+      rays.push_back({shared::offsetRayOrigin(pos, n, r.normalOffset), sr.direction, sr.tMax});
+    }
+  }
+  return rays;
+}
+
 // The same frame through the minimal raygen (ShadowTracing::Minimal, shadow_common.glsl): the pass's
 // rays through the same hit groups and payload, without culling, adaptivity or bookkeeping. Its rays
 // are counted on the CPU with the shared code (every covered pixel's samples above the horizon); the
@@ -117,15 +137,7 @@ void BM_ShadowPassMinimal(benchmark::State& state) {
   Scenario s = benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0);
   Scene scene = buildScene(s);
   const FrameResult full = renderer().renderFrame(s, scene, 0);
-  const shared::ShadowLight light = toShadowLight(s.lights[0].at(0.0));
-  uint64_t minimalRays = 0;
-  for (uint32_t y = 0; y < full.height; ++y)
-    for (uint32_t x = 0; x < full.width; ++x) {
-      const size_t p = static_cast<size_t>(y) * full.width + x;
-      if (full.coverage[p] == 0.0f) continue;
-      const uint32_t seed = shared::pixelSeed(glm::uvec2(x, y), std::max(s.renderer.tileSize, 1u), 0, s.renderer.seedFrameIndex ? 1u : 0u, s.seeds.base);
-      if (shared::sampleLight(light, full.position[p], full.normal[p], shared::randomSquare(seed, 0)).tMax >= 0.0f) ++minimalRays;
-    }
+  const size_t minimalRays = sameRays(s, full, /*culled*/ false).size();
   Renderer& minimal = renderer(ShadowTracing::Minimal);
   for (int i = 0; i < 2; ++i) minimal.renderFrame(s, scene, 0);
   double seconds = 0.0;
@@ -193,25 +205,6 @@ void BM_ShadowPassByRaysPerPixel(benchmark::State& state) {
   Json s = scalingBase(256, 32);
   s["renderer"] = {{"rays_per_pixel", state.range(0)}};
   timeShadowPass(state, parseBench(s));
-}
-
-// The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU.
-std::vector<reference::OcclusionRay> sameRays(const Scenario& s, const FrameResult& f) {
-  const shared::ShadowLight light = toShadowLight(s.lights[0].at(0.0));
-  const RendererSettings& r = s.renderer;
-  std::vector<reference::OcclusionRay> rays;
-  for (uint32_t y = 0; y < f.height; ++y) {
-    for (uint32_t x = 0; x < f.width; ++x) {
-      const size_t p = static_cast<size_t>(y) * f.width + x;
-      const glm::vec3 pos = f.position[p], n = f.normal[p];
-      if (f.coverage[p] == 0.0f || shared::lightReaches(light, pos, n) == 0u) continue;
-      const uint32_t seed = shared::pixelSeed(glm::uvec2(x, y), std::max(r.tileSize, 1u), f.frame, r.seedFrameIndex ? 1u : 0u, s.seeds.base);
-      const shared::ShadowRay sr = shared::sampleLight(light, pos, n, shared::randomSquare(seed, 0));
-      if (sr.tMax < 0.0f) continue;
-      rays.push_back({shared::offsetRayOrigin(pos, n, r.normalOffset), sr.direction, sr.tMax});
-    }
-  }
-  return rays;
 }
 
 struct EmbreeFixture {

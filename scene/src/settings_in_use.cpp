@@ -130,6 +130,11 @@ std::optional<std::string> untimedBy(const Node& renderer, const RendererSetting
 }
 
 // A debug delay on a pass this scenario never runs would add its time to nothing.
+// A vertex wave or a glTF clip may deform meshes: what BLAS refits (and their timing) need.
+bool anyDeforms(const std::vector<GeometrySpec>& geometry) {
+  return std::any_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; });
+}
+
 void refuseDelays(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
   Node delay = n.child("debug").child("delay_ms");
   for (const auto& [pass, ms] : rs.debug.delayMs)
@@ -147,13 +152,13 @@ void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettin
   refuseDelays(refuse, n, rs);
 }
 
-void refuseUnusedLightScales(Reader& r, const Node& renderer, const RendererSettings& rs, const std::vector<LightTrack>& lights,
-                             const std::vector<GeometrySpec>& geometry) {
+void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const RendererSettings& rs,
+                                      const std::vector<LightTrack>& lights, const std::vector<GeometrySpec>& geometry) {
   auto any = [&](auto has) { return std::any_of(lights.begin(), lights.end(), [&](const LightTrack& l) { return has(l.base.type); }); };
   const Node debug = renderer.child("debug");
   if (rs.debug.coneScale != 1.0f && !any([](LightType t) { return t == LightType::Spot || t == LightType::Rect; }))
     r.error(debug.child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
-  if (!rs.debug.blasRefit && !std::any_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; }))
+  if (!rs.debug.blasRefit && !anyDeforms(geometry))
     r.error(debug.child("blas_refit"), "has no effect: no geometry of this scenario deforms (animation.vertex_wave or a glTF clip), so no BLAS is ever refitted");
   if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
     r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
@@ -179,9 +184,7 @@ std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::s
   // The renderer times "blas" only in frames that build or refit a BLAS: with no geometry that can
   // deform, that is the scenario's first frame alone. A glTF clip may move nodes only; it is let
   // through, and such a gate is inconclusive at run time with the reason.
-  const bool deforms = std::any_of(sc.geometry.begin(), sc.geometry.end(),
-                                   [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; });
-  if (findPass(pass) == Pass::Blas && !deforms)
+  if (findPass(pass) == Pass::Blas && !anyDeforms(sc.geometry))
     return std::string("the blas pass is timed only in frames that build or refit a BLAS, and no geometry of this scenario "
                        "deforms (animation.vertex_wave or a glTF clip): its BLASes are built once, at its first frame");
   return std::nullopt;

@@ -9,6 +9,10 @@
 
 namespace sb {
 
+// A pixel with a surface: coverage is 1 there and 0 over the background.
+inline bool covered(float coverage) { return coverage > 0.5f; }
+size_t coveredPixels(const std::vector<float>& coverage);
+
 // A region with fewer pixels gives null metrics and inconclusive gates (docs/metrics.md).
 constexpr size_t kMinRegionPixels = 64;
 
