@@ -112,10 +112,7 @@ int storeOutcome(const store::StoreSink& sink, const store::Store& s, const RunI
   if (sink.errors().empty()) {
     std::cout << "stored: run " << run.id << " in " << s.where() << "\n";
     for (const store::Finding& f : sink.findings())
-      if (f.isNew)
-        std::cout << "history: new " << toString(f.kind) << " in " << f.key.suite << "/" << f.key.scenario << " " << f.series
-                  << (f.kind == store::FindingKind::Step ? " at run " + f.runId : " since run " + f.runId)
-                  << (f.relative ? " (" + std::to_string(static_cast<int>(std::lround(*f.relative * 100))) + "%)" : "") << "\n";
+      if (f.isNew) std::cout << newFindingLine(f) << "\n";
     return exitCode;
   }
   std::cerr << "error: --store: the run stays incomplete in " << s.where() << " (the report files hold every result)\n";

@@ -1,10 +1,12 @@
-// `shadowbench store runs|prune|import`: look after a results store (docs/store.md).
+// `shadowbench store runs|prune|import|bench`: look after a results store (docs/store.md).
 #include "commands.h"
 #include "run_identity.h"
 #include "store_options.h"
 #include "suite_input.h"
 
 #include "shadowbench/harness/baseline_store.h"
+#include "shadowbench/reports/benchmark_read.h"
+#include "shadowbench/reports/report_read.h"
 #include "shadowbench/store/store.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
@@ -26,6 +28,7 @@ struct StoreOptions {
   std::optional<int> keepDays, keepRuns;
   std::string baselineDir;
   std::string branch, device, cpuModel;
+  std::string benchDir, withRun;
 };
 
 std::unique_ptr<store::Store> openStore(const StoreOptions& o) {
@@ -116,6 +119,49 @@ int importBaselines(const StoreOptions& o) {
   return kExitOk;
 }
 
+// A folder of Google Benchmark JSON (ci/bench) as the run <run>-bench beside the run it ran with
+// (--with-run, its folder or report.json), or beside this checkout and machine. Every file is read
+// before anything is written, so a malformed one leaves the store as it was.
+int recordBenchmarks(const StoreOptions& o) {
+  std::vector<BenchmarkFile> files = readBenchmarkFolder(o.benchDir);
+  RunInfo with;
+  if (!o.withRun.empty()) {
+    fs::path report = fs::is_directory(o.withRun) ? fs::path(o.withRun) / "report.json" : fs::path(o.withRun);
+    with = readReport(report).run;
+    if (with.end.empty() || with.exitCode < 0)
+      throw InputError(report.string(), "run.end", "the run did not finish (killed, or still running): record its benchmarks when it has");
+  } else {
+    IdentityOptions id;
+    id.branch = o.branch;
+    with = runIdentity({}, id);
+    with.end = utcNow();
+    // Named for when the benchmarks ran and where, not for this command: the same folder recorded
+    // twice is one run.
+    const bool lone = with.group == with.id;
+    with.id = benchRunOf(with, files).start + "-" + with.host;
+    if (lone) with.group.clear();
+  }
+  if (!o.device.empty()) with.device.name = o.device;
+  const RunInfo run = benchRunOf(with, files);
+  auto s = openStore(o);
+  if (s->run(run.id)) {
+    std::cout << "run " << run.id << " is already in " << s->where() << ": a run is stored once\n";
+    return kExitOk;
+  }
+  std::vector<ScenarioResult> scenarios;
+  size_t benchmarks = 0;
+  for (const BenchmarkFile& f : files) {
+    scenarios.push_back(f.scenario);
+    benchmarks += f.scenario.passes.size();
+    if (f.scenario.status != Status::Pass) std::cerr << "warning: " << f.scenario.suiteFile << ": " << f.scenario.error << "\n";
+  }
+  std::vector<store::Finding> found = store::recordRun(*s, run, fs::absolute(o.benchDir).string(), scenarios);
+  std::cout << "stored: run " << run.id << " in " << s->where() << ", " << benchmarks << " benchmarks of " << files.size() << " binaries\n";
+  for (const store::Finding& f : found)
+    if (f.isNew) std::cout << newFindingLine(f) << "\n";
+  return kExitOk;
+}
+
 int guarded(const std::function<int()>& f) {
   try {
     return f();
@@ -132,7 +178,7 @@ int guarded(const std::function<int()>& f) {
 
 Command addStoreCommand(CLI::App& app) {
   auto o = std::make_shared<StoreOptions>();
-  CLI::App* sub = app.add_subcommand("store", "Look after a results store: list runs, prune, import baseline folders");
+  CLI::App* sub = app.add_subcommand("store", "Look after a results store: list runs, prune, import baseline folders, record benchmarks");
   sub->require_subcommand(1);
   CLI::App* runs = sub->add_subcommand("runs", "The newest runs, complete or not");
   runs->add_option("--limit", o->limit, "How many (default 20)");
@@ -144,12 +190,18 @@ Command addStoreCommand(CLI::App& app) {
   im->add_option("--branch", o->branch, "The branch the baselines are from");
   im->add_option("--device", o->device, "The device they were measured on");
   im->add_option("--cpu-model", o->cpuModel, "The CPU model they were measured on (default: this machine's)");
-  for (CLI::App* c : {runs, pr, im}) c->add_option("--store", o->store, "A SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE)");
-  return {sub, [o, runs, pr, im] {
+  CLI::App* be = sub->add_subcommand("bench", "Record a folder of Google Benchmark JSON (ci/bench) as cost series beside a run");
+  be->add_option("bench_dir", o->benchDir, "The folder ci/bench wrote (<binary>.json each)")->required();
+  CLI::Option* withRun = be->add_option("--with-run", o->withRun, "The run they were measured with: its folder or report.json (its identity is theirs)");
+  be->add_option("--branch", o->branch, "Without --with-run: the branch (default: the CI's variables, else git)")->excludes(withRun);
+  be->add_option("--device", o->device, "The device the renderer's benchmarks ran on (default: --with-run's)");
+  for (CLI::App* c : {runs, pr, im, be}) c->add_option("--store", o->store, "A SQLite file or a postgresql:// URI (default: $SHADOWBENCH_STORE)");
+  return {sub, [o, runs, pr, im, be] {
             if (o->cpuModel.empty()) o->cpuModel = cpuModel();
             if (runs->parsed()) return guarded([&] { return listRuns(*o); });
             if (pr->parsed()) return guarded([&] { return prune(*o); });
             if (im->parsed()) return guarded([&] { return importBaselines(*o); });
+            if (be->parsed()) return guarded([&] { return recordBenchmarks(*o); });
             return static_cast<int>(kExitBadInput);
           }};
 }

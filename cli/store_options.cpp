@@ -1,5 +1,6 @@
 #include "store_options.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -21,6 +22,12 @@ bool openNamedStore(const std::string& flag, std::unique_ptr<store::Store>& out)
     std::cerr << "error: --store: " << e.what() << "\n";
     return false;
   }
+}
+
+std::string newFindingLine(const store::Finding& f) {
+  return std::string("history: new ") + toString(f.kind) + " in " + f.key.suite + "/" + f.key.scenario + " " + f.series +
+         (f.kind == store::FindingKind::Step ? " at run " + f.runId : " since run " + f.runId) +
+         (f.relative ? " (" + std::to_string(static_cast<int>(std::lround(*f.relative * 100))) + "%)" : "");
 }
 
 }  // namespace sb::cli

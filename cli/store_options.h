@@ -15,4 +15,8 @@ std::string storeUri(const std::string& flag);
 // then stops with kExitStoreError before it changes anything.
 bool openNamedStore(const std::string& flag, std::unique_ptr<store::Store>& out);
 
+// "history: new step in SUITE/SCENARIO SERIES at run R (+20%)": how a recording command says what
+// its run's analysis found first.
+std::string newFindingLine(const store::Finding& f);
+
 }  // namespace sb::cli

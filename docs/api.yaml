@@ -204,3 +204,5 @@ components:
         scenarios: {type: integer, minimum: 0}
         artefacts: {type: integer, minimum: 1}
         new_findings: {type: integer, minimum: 0}
+        bench_run: {type: string, description: "the run <run>-bench holding the upload's bench/<binary>.json benchmarks, when it had any"}
+        benchmarks: {type: integer, minimum: 0}

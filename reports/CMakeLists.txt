@@ -16,6 +16,7 @@ add_library(shadowbench_reports
   src/report_html_sections.cpp
   src/report_svg.cpp
   src/benchmark_json.cpp
+  src/benchmark_read.cpp
   src/report_files.cpp
   ${template_sources}
 )

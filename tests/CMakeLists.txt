@@ -88,6 +88,14 @@ set_tests_properties(e2e.store_sqlite PROPERTIES LABELS "e2e;lavapipe" TIMEOUT 6
 add_test(NAME e2e.store_postgres COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/store-postgres postgres
          ${CMAKE_BINARY_DIR}/postgres/uri)
 set_tests_properties(e2e.store_postgres PROPERTIES LABELS "e2e;lavapipe;postgres" TIMEOUT 600 FIXTURES_REQUIRED postgres)
+# Benchmarks as cost series: `store bench` on a real benchmark binary's output and on a step.
+foreach(backend sqlite postgres)
+  add_test(NAME e2e.store_bench_${backend} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/store_bench_e2e.sh ${sb} $<TARGET_FILE:flip_bench>
+           ${SHADOWBENCH_SOURCE_DIR}/reports/tests/data/golden_report.json ${CMAKE_CURRENT_BINARY_DIR}/store-bench-${backend} ${backend}
+           ${CMAKE_BINARY_DIR}/postgres/uri)
+endforeach()
+set_tests_properties(e2e.store_bench_sqlite PROPERTIES LABELS e2e TIMEOUT 300)
+set_tests_properties(e2e.store_bench_postgres PROPERTIES LABELS "e2e;postgres" TIMEOUT 300 FIXTURES_REQUIRED postgres)
 add_test(NAME e2e.store_history_sqlite COMMAND ${validated} ${CMAKE_CURRENT_SOURCE_DIR}/store_history_e2e.sh ${sb} ${SHADOWBENCH_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/store-history-sqlite sqlite)
 # The cost proofs time the renderer: alone on the machine, not beside other tests.

@@ -1,4 +1,4 @@
-add_executable(reports_tests test_reports.cpp test_report_html.cpp test_benchmark_json.cpp)
+add_executable(reports_tests test_reports.cpp test_report_html.cpp test_benchmark_json.cpp test_benchmark_read.cpp)
 target_link_libraries(reports_tests PRIVATE shadowbench::reports GTest::gtest_main)
 target_include_directories(reports_tests PRIVATE ${SHADOWBENCH_SOURCE_DIR}/tests/support)
 target_compile_definitions(reports_tests PRIVATE REPORTS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

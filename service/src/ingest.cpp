@@ -1,9 +1,11 @@
 #include "ingest.h"
 
+#include "shadowbench/reports/benchmark_read.h"
 #include "shadowbench/reports/report_read.h"
 #include "shadowbench/service/api_json.h"
 #include "shadowbench/vocabulary/diagnostics.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -39,6 +41,21 @@ Reply ingest(store::Store& store, const Upload& upload) {
     if (p == "report.json") return errorReply(400, "artefact \"" + path + "\": report.json is the report, not an artefact");
     if (!paths.insert(p).second) return errorReply(400, "artefact \"" + path + "\": given twice");
   }
+  // ci/nightly --bench's benchmarks (bench/<binary>.json) become the run <run>-bench; read them all
+  // first, so that a malformed one refuses the upload before anything is stored.
+  std::vector<BenchmarkFile> bench;
+  size_t benchmarks = 0;
+  for (const auto& [path, bytes] : upload.artefacts) {
+    std::filesystem::path p(artefactPath(path));
+    if (p.parent_path() != "bench" || p.extension() != ".json") continue;
+    try {
+      bench.push_back(readBenchmarkText(bytes, p.generic_string(), p.stem().string()));
+    } catch (const InputError& e) {
+      return errorReply(400, e.what());
+    }
+    benchmarks += bench.back().scenario.passes.size();
+  }
+  std::sort(bench.begin(), bench.end(), [](const BenchmarkFile& a, const BenchmarkFile& b) { return a.scenario.name < b.scenario.name; });
   if (store.run(run.id)) return errorReply(409, "run " + run.id + " is already in the store: a run is stored once");
   try {
     store.beginRun(run, "uploaded");
@@ -48,9 +65,17 @@ Reply ingest(store::Store& store, const Upload& upload) {
     store.finishRun(run);
     size_t fresh = 0;
     for (const store::Finding& f : store.analyseRun(run.id)) fresh += f.isNew;
-    return {201, Json{{"run", run.id}, {"scenarios", report.scenarios.size()}, {"artefacts", upload.artefacts.size() + 1},
-                      {"new_findings", fresh}}
-                     .dump()};
+    Json reply{{"run", run.id}, {"scenarios", report.scenarios.size()}, {"artefacts", upload.artefacts.size() + 1}};
+    if (!bench.empty()) {
+      std::vector<ScenarioResult> scenarios;
+      for (const BenchmarkFile& f : bench) scenarios.push_back(f.scenario);
+      const RunInfo benchRun = benchRunOf(run, bench);
+      for (const store::Finding& f : store::recordRun(store, benchRun, "uploaded", scenarios)) fresh += f.isNew;
+      reply["bench_run"] = benchRun.id;
+      reply["benchmarks"] = benchmarks;
+    }
+    reply["new_findings"] = fresh;
+    return {201, reply.dump()};
   } catch (const store::StoreError& e) {
     return errorReply(500, std::string(e.what()) + " (the run stays incomplete in the store)");
   }

@@ -99,6 +99,42 @@ TEST_P(Ingest, SqlInStringsIsStoredInert) {
   EXPECT_EQ(store->scenarioStatuses("run'); DROP TABLE runs; --").count("smoke/x'); DELETE FROM scenarios; --"), 1u);
 }
 
+// ci/nightly --bench's folder, as libbenchmark writes it (one repetition, a user counter).
+std::string benchmarkFile(const std::string& unit = "ms") {
+  return Json{{"context", {{"date", "2026-12-13T17:01:00+00:00"}, {"library_build_type", "release"}}},
+              {"benchmarks",
+               {{{"name", "BM_FlipErrorMap/640/360"}, {"run_name", "BM_FlipErrorMap/640/360"}, {"run_type", "iteration"}, {"repetitions", 1},
+                 {"repetition_index", 0}, {"threads", 1}, {"iterations", 40}, {"real_time", 18.5}, {"cpu_time", 18.1}, {"time_unit", unit},
+                 {"Mpixels/s", 12.4}}}}}
+      .dump();
+}
+
+TEST_P(Ingest, ARunsBenchmarksAreStoredAsItsBenchRun) {
+  auto r = upload(report("run-1"), {{"artefact", benchmarkFile(), "bench/flip_bench.json", "application/json"}});
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  Json body = Json::parse(r->body);
+  EXPECT_EQ(body["bench_run"], "run-1-bench");
+  EXPECT_EQ(body["benchmarks"], 1);
+  std::optional<store::StoredRun> bench = store->run("run-1-bench");
+  ASSERT_TRUE(bench);
+  EXPECT_TRUE(bench->complete);
+  EXPECT_EQ(bench->info.group, store->run("run-1")->info.groupOrId());
+  EXPECT_EQ(bench->info.start, "2026-12-13T17:01:00Z");
+  EXPECT_EQ(store->scenarioStatuses("run-1-bench"), (std::map<std::string, Status>{{"bench/flip_bench", Status::Pass}}));
+  store::SeriesKey key{"bench", "flip_bench"};
+  std::vector<store::HistoryEntry> h = store->history(key, 10);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(h[0].passes.at("BM_FlipErrorMap/640/360").samplesMs, std::vector<double>{18.5});
+  EXPECT_EQ(*h[0].metrics.at("BM_FlipErrorMap/640/360/Mpixels/s").value, 12.4);
+  EXPECT_TRUE(store->artefact("run-1", "bench/flip_bench.json")) << "the file stays with the run too";
+}
+
+TEST_P(Ingest, AMalformedBenchmarkFileIs400NamingTheField) {
+  expectRefused(upload(report("run-1"), {{"artefact", benchmarkFile("parsec"), "bench/flip_bench.json", "application/json"}}), 400,
+                "bench/flip_bench.json: benchmarks[0].time_unit");
+}
+
 TEST_P(Ingest, TheSameRunTwiceIs409AndStoredOnce) {
   ASSERT_EQ(upload(report("run-1"))->status, 201);
   auto r = upload(report("run-1"));

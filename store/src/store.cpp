@@ -318,4 +318,12 @@ std::vector<Blessing> Store::blessings(const std::string& suite, const std::stri
   return out;
 }
 
+std::vector<Finding> recordRun(Store& store, const RunInfo& run, const std::string& runDir, const std::vector<ScenarioResult>& scenarios,
+                               const AnalysisOptions& o) {
+  store.beginRun(run, runDir);
+  for (const ScenarioResult& r : scenarios) store.addScenario(run.id, r);
+  store.finishRun(run);
+  return store.analyseRun(run.id, o);
+}
+
 }  // namespace sb::store

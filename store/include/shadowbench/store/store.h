@@ -186,4 +186,9 @@ class Store {
   std::unique_ptr<Database> mDb;
 };
 
+// A run recorded whole (a folder of benchmarks): begun, its scenarios, finished, analysed; returns
+// what the analysis found. A failure leaves the run incomplete, which no history reads.
+std::vector<Finding> recordRun(Store& store, const RunInfo& run, const std::string& runDir, const std::vector<ScenarioResult>& scenarios,
+                               const AnalysisOptions& o = {});
+
 }  // namespace sb::store
