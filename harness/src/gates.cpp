@@ -150,6 +150,13 @@ std::vector<std::string> baselineMetricKeys(const Scenario& s) {
   return out;
 }
 
+std::vector<std::string> gateMetricKeys(const Scenario& s, const std::vector<GateSpec>& gates) {
+  std::vector<std::string> out;
+  for (const GateSpec& g : gates)
+    for (std::string& k : gateKeys(s, g, findMetric(g.metric))) out.push_back(std::move(k));
+  return out;
+}
+
 std::optional<BaselineValues> baselineValues(const std::vector<GateSpec>& gates, const std::optional<BaselineScenario>& baseline) {
   if (!baseline || (baseline->fromHistory && baseline->historyRuns == 0)) return std::nullopt;
   const BaselineScenario& b = *baseline;

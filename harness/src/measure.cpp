@@ -56,9 +56,35 @@ void accumulate(MetricMap& out, const std::string& key, const std::vector<Metric
   out[key] = n == 0 ? MetricValue::none("no frame has a reference") : MetricValue::of(isMax ? acc : acc / static_cast<double>(n));
 }
 
+// Whether MeasureOptions::only wants a key of a metric `of` accepts, on `buffer` (any when none).
+template <typename Of>
+bool wants(const MeasureOptions& o, Of of, std::optional<BufferName> buffer = std::nullopt) {
+  if (!o.only) return true;
+  for (const std::string& key : *o.only) {
+    const std::string_view k(key);
+    const size_t slash = k.find('/');
+    if (!of(k.substr(0, slash))) continue;
+    if (!buffer || (slash != std::string_view::npos && k.substr(slash + 1).starts_with(std::string(toString(*buffer)) + "/"))) return true;
+  }
+  return false;
+}
+
+bool wants(const MeasureOptions& o, std::initializer_list<std::string_view> metrics) {
+  return wants(o, [&](std::string_view name) { return std::find(metrics.begin(), metrics.end(), name) != metrics.end(); });
+}
+
+bool isImageMetric(std::string_view name) {
+  const MetricInfo* info = findMetric(name);
+  return info && info->kind == MetricKind::Image;
+}
+
+bool isFlipMetric(std::string_view name) { return isImageMetric(name) && name.starts_with("flip_"); }
+
 void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
+      if (!wants(o, isImageMetric, buffer)) continue;
+      const bool flip = wants(o, isFlipMetric, buffer) || wants(o, {"flip_ppd"});
       std::map<std::string, std::vector<MetricValue>> perFrame;  // key -> one value per referenced frame
       bool wrote = true;
       for (const auto& [k, ref] : m.references) {
@@ -70,11 +96,13 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
           break;
         }
         // FLIP's error map is one per frame; the regions only choose which pixels are pooled.
-        std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.flip);
+        std::vector<float> flipMap;
+        if (flip) flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.flip);
         for (Region region : kRegions) {
           RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
           for (auto& [name, value] : imageMetrics(*test, *refV, mask, s.width, s.height, o.image))
             perFrame[metricKey(name, buffer, region, light)].push_back(value);
+          if (!flip) continue;
           for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip)) {
             if (name == "flip_ppd") out["flip_ppd"] = value;
             else perFrame[metricKey(name, buffer, region, light)].push_back(value);
@@ -101,7 +129,8 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
 // whose error is the renderer's bias (a light sampled at the wrong size, a miscounted layer) with
 // the noise of single frames averaged away.
 void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
-  if (m.references.empty() || m.frames.empty()) return;
+  if (m.references.empty() || m.frames.empty() || !wants(o, isImageMetric, BufferName::Accumulated)) return;
+  const bool flip = wants(o, isFlipMetric, BufferName::Accumulated);
   const ReferenceFrame& ref = m.references.begin()->second;
   bool still = s.still();
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
@@ -126,11 +155,13 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     }
     std::vector<float> mean(sum.size());
     for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / static_cast<double>(frames));
-    std::vector<float> flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(mean, s.width, s.height), o.flip);
+    std::vector<float> flipMap;
+    if (flip) flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(mean, s.width, s.height), o.flip);
     for (Region region : kRegions) {
       RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
       for (auto& [name, value] : imageMetrics(mean, *refV, mask, s.width, s.height, o.image))
         out[metricKey(name, BufferName::Accumulated, region, light)] = value;
+      if (!flip) continue;
       for (auto& [name, value] : flipMetrics(flipMap, mask, o.flip))
         if (name != "flip_ppd") out[metricKey(name, BufferName::Accumulated, region, light)] = value;
     }
@@ -139,6 +170,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
 
 void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   if (m.references.empty() || m.frames.size() < 2) return;
+  if (!wants(o, {"temporal_std_mean", "temporal_std_p99", "temporal_change_mean", "temporal_std_excess"})) return;
   const ReferenceFrame& first = m.references.begin()->second;
   bool still = s.still();
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
@@ -169,7 +201,8 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
 }
 
 // Lag over the whole covered image: masks from one frame would not fit the others once things move.
-void lag(const Scenario& s, const Measurements& m, MetricMap& out) {
+void lag(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
+  if (!wants(o, {"lag_frames"})) return;
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     std::string key = metricKey("lag_frames", BufferName::Visibility, Region::All, light);
     if (s.still()) {
@@ -195,8 +228,9 @@ void lag(const Scenario& s, const Measurements& m, MetricMap& out) {
 }
 
 // For a moving camera: change along the renderer's motion vectors, disoccluded pixels left out.
-void reprojected(const Scenario& s, const Measurements& m, MetricMap& out) {
+void reprojected(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   if (!s.camera.moving() || m.frames.size() < 2) return;
+  if (!wants(o, {"temporal_reprojected_change", "temporal_reprojected_excess", "disoccluded_share"})) return;
   auto none = [&](const std::string& why) {
     out["disoccluded_share"] = MetricValue::none(why);
     for (uint32_t light = 0; light < s.lights.size(); ++light)
@@ -387,8 +421,8 @@ MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions
   imageMetricsAllRegions(s, m, o, out);
   accumulatedMetrics(s, m, o, out);
   temporal(s, m, o, out);
-  lag(s, m, out);
-  reprojected(s, m, out);
+  lag(s, m, o, out);
+  reprojected(s, m, o, out);
   costs(s, m, out);
   referenceNoise(s, m, out);
   cullingShares(s, m, out);

@@ -5,6 +5,7 @@
 
 #include "shadowbench/scene/build_scene.h"
 #include "shadowbench/vocabulary/exit_codes.h"
+#include "shadowbench/vocabulary/metric_catalogue.h"
 
 #include <fnmatch.h>
 
@@ -37,14 +38,26 @@ ControlResult runControl(const Scenario& s, const ControlSpec& c, const Baseline
   try {
     const Scenario& patched = *c.scenario;
     Scene scene = buildScene(patched);
+    const std::vector<GateSpec> gates = controlGates(s, c);
+    // Timing-only frames exist for pass costs: a control whose gates read none judges its timed
+    // frames alone (on sponza-sun 48 frames, 4 s, that no verdict read).
+    const bool readsPassTimes = std::any_of(gates.begin(), gates.end(), [](const GateSpec& g) {
+      const MetricInfo* info = findMetric(g.metric);
+      return info && info->needsPass;
+    });
+    // Only what its gates read: FLIP alone was half of a control's metrics, and no control reads it.
+    MeasureOptions measured = o.measure;
+    const std::vector<std::string> keys = gateMetricKeys(patched, gates);
+    measured.only.emplace(keys.begin(), keys.end());
     // Like the scenario itself, an undecided control is rerun with twice the frames, as often as
     // the scenario may be: a noisy machine must not turn a working cost gate into "inconclusive".
     uint32_t frames = patched.frames;
     for (uint32_t attempt = 0;; ++attempt) {
-      Measurements m = renderScenario(patched, scene, renderer, reference, {frames, false, timingOnlyFrames(patched, frames)}, deadline, seconds);
+      const uint32_t timingOnly = readsPassTimes ? timingOnlyFrames(patched, frames) : 0;
+      Measurements m = renderScenario(patched, scene, renderer, reference, {frames, false, timingOnly}, deadline, seconds);
       auto t = Clock::now();
-      MetricMap metrics = measure(patched, m, o.measure);
-      r.gates = evaluateGates(patched, controlGates(s, c), metrics, passStats(m), healthy);
+      MetricMap metrics = measure(patched, m, measured);
+      r.gates = evaluateGates(patched, gates, metrics, passStats(m), healthy);
       seconds["metrics"] += secondsSince(t);
       bool anyFail = false, anyInconclusive = false;
       for (const GateResult& g : r.gates) {

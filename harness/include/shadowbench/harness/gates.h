@@ -50,6 +50,9 @@ size_t costGateCount(const std::vector<Suite>& suites);
 // hold); cost gates read pass timings instead.
 std::vector<std::string> baselineMetricKeys(const Scenario& s);
 
+// Every metric key these gates read, costs included: what a control must measure.
+std::vector<std::string> gateMetricKeys(const Scenario& s, const std::vector<GateSpec>& gates);
+
 std::vector<GateResult> evaluateGates(const Scenario& scenario, const std::vector<GateSpec>& gates, const MetricMap& metrics,
                                       const std::map<std::string, PassStats>& passes,
                                       const std::optional<BaselineScenario>& baseline);

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 namespace sb {
@@ -28,6 +29,10 @@ struct MeasureOptions {
   ImageMetricOptions image;
   RegionOptions regions;
   FlipOptions flip;
+  // The metric keys wanted (a control's gates read a handful of the hundreds): the families none
+  // of them belongs to are not computed (FLIP's error maps, temporal statistics, lag,
+  // reprojection), and every wanted key has the value a full measure() gives it. Unset: all.
+  std::optional<std::set<std::string>> only;
 };
 
 std::string metricKey(std::string_view metric, BufferName buffer, Region region, uint32_t light);
