@@ -83,8 +83,9 @@ bool isFlipMetric(std::string_view name) { return isImageMetric(name) && name.st
 void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
-      if (!wants(o, isImageMetric, buffer)) continue;
-      const bool flip = wants(o, isFlipMetric, buffer) || wants(o, {"flip_ppd"});
+      const bool ppd = buffer == BufferName::Visibility && wants(o, {"flip_ppd"});
+      if (!wants(o, isImageMetric, buffer) && !ppd) continue;
+      const bool flip = wants(o, isFlipMetric, buffer) || ppd;
       std::map<std::string, std::vector<MetricValue>> perFrame;  // key -> one value per referenced frame
       bool wrote = true;
       for (const auto& [k, ref] : m.references) {

@@ -49,13 +49,18 @@ ReferenceFrame referenceFrame() {
   return r;
 }
 
-std::set<std::string> measuredNames(const Scenario& s) {
+Measurements measurements(const Scenario& s) {
   Measurements m;
   for (uint32_t k = 0; k < s.frames; ++k) {
     m.frames.push_back(renderedFrame(k));
     m.references[k] = referenceFrame();
   }
   m.repeat = m.frames.front();
+  return m;
+}
+
+std::set<std::string> measuredNames(const Scenario& s) {
+  const Measurements m = measurements(s);
   std::set<std::string> names;
   for (const auto& [key, value] : measure(s, m)) names.insert(key.substr(0, key.find('/')));
   return names;
@@ -89,6 +94,38 @@ TEST(MetricCoverage, EveryCataloguedMetricIsMeasured) {
   measured.merge(measuredNames(scenario(true)));
   for (const MetricInfo& info : metricCatalogue())
     EXPECT_TRUE(measured.count(std::string(info.name))) << "the catalogue lists \"" << info.name << "\", which measure() never writes";
+}
+
+// A control measures only what its gates read (MeasureOptions::only): each key alone must come out
+// as the full measure() gives it, value and note, or a control would judge another number.
+TEST(MetricCoverage, EveryKeyMeasuredAloneHasItsFullValue) {
+  for (bool moving : {false, true}) {
+    const Scenario s = scenario(moving);
+    const Measurements m = measurements(s);
+    const MetricMap full = measure(s, m);
+    for (const auto& [key, value] : full) {
+      MeasureOptions o;
+      o.only = std::set<std::string>{key};
+      const MetricMap alone = measure(s, m, o);
+      auto it = alone.find(key);
+      ASSERT_NE(it, alone.end()) << key << " is not measured when it alone is wanted (" << s.name << ")";
+      EXPECT_EQ(it->second.value, value.value) << key;
+      EXPECT_EQ(it->second.note, value.note) << key;
+    }
+  }
+}
+
+TEST(MetricCoverage, FamiliesNoWantedKeyBelongsToAreNotComputed) {
+  const Scenario s = scenario(false);  // still: the accumulated buffer is measured, FLIP and all
+  MeasureOptions o;
+  o.only = std::set<std::string>{"rmse/accumulated/all/light0", "culled_share_difference"};
+  size_t computed = 0;
+  for (const auto& [key, value] : measure(s, measurements(s), o)) {
+    ++computed;
+    EXPECT_FALSE(key.starts_with("flip_") || key.starts_with("temporal_") || key.starts_with("lag_") || key.starts_with("rmse/visibility/"))
+        << key << " was computed though nothing wanted its family";
+  }
+  EXPECT_LT(computed, measure(s, measurements(s)).size() / 4);
 }
 
 }  // namespace

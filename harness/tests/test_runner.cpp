@@ -63,6 +63,25 @@ TEST(Runner, TimingFramesAddCostSamplesWithoutChangingWhatIsMeasured) {
   }
 }
 
+// Timing-only frames are for pass costs: a control judged on quality renders its measured frames
+// alone, one judged on a cost gate its timing frames too.
+TEST(Runner, AControlRendersTimingFramesOnlyWhenACostGateJudgesIt) {
+  const std::string gates = R"("gates": [{"name": "quality", "metric": "rmse", "threshold": 0.01},
+                                         {"name": "shadows", "metric": "pass_ms", "pass": "shadows", "comparison": "baseline", "threshold": 0.1}])";
+  auto framesOf = [&](const std::string& expectFail) {
+    FakeRenderer r;
+    Suite s = suite(std::string(R"({"name": "a", "description": "d", "timing_frames": 12, )") + gates +
+                    R"(, "known_bad": [{"name": "slow", "description": "d", "set": {"renderer": {"debug": {"delay_ms": {"shadows": 2}}}},
+                                        "expect_fail": [")" + expectFail + R"("]}]})");
+    RunSummary sum = run({s}, r);
+    EXPECT_NE(sum.results[0].status, Status::Error) << sum.results[0].error;
+    return r.frames;
+  };
+  const int scenario = 1 + 4 + 8 + 1;  // warm-up, measured, timing-only, frame 0 again
+  EXPECT_EQ(framesOf("quality"), scenario + 1 + 4);
+  EXPECT_EQ(framesOf("shadows"), scenario + 1 + 4 + 8);
+}
+
 TEST(Runner, AControlThatPassesMeansTheGateLostItsPower) {
   FakeRenderer r;
   Suite s = suite(std::string(R"({"name": "weak", "description": "d", )") + kFlickerGates + R"(,
