@@ -4,9 +4,10 @@
 # `ulimit -f` cannot stand in here: lavapipe's device memory is a memfd, which RLIMIT_FSIZE caps too,
 # and lavapipe dies of SIGBUS on its first allocation past the limit. A first run writes the folder;
 # the disk is then filled to within the largest preview's pages and one more, enough for the previews
-# and junit.xml, not for report.json, report.html or benchmark.json. The second run passes its scenario, says which file it
-# could not write and why, when it happens and at the end, exits 3, and leaves those three files
-# byte for byte the first run's, junit.xml whole, and no temporary. docs/reliability.md, "Faults:
+# and junit.xml, not for report.json (nor report.html or benchmark.json where they are larger). The
+# second run passes its scenario, says which file it could not write and why, when it happens and at
+# the end, exits 3, and leaves each file that cannot fit byte for byte the first run's, every JSON
+# file and junit.xml whole, and no temporary. docs/reliability.md, "Faults:
 # cache and writes".
 set -euo pipefail
 sb=$1 root=$2 work=$3
@@ -37,6 +38,9 @@ for f in "$out"/smoke/penumbra-straight-edge/*.png "$out/junit.xml"; do
 done
 slack=$((largest + 1))
 (($(pages "$out/report.json") > slack)) || fail "report.json ($(pages "$out/report.json") pages) fits in the $slack pages left free: the test cannot fill the disk between them"
+# A report file small enough to fit in the slack may be rewritten whole; only those that cannot fit
+# must stay the first run's.
+for f in "${!before[@]}"; do (($(pages "$out/$f") > slack)) || unset "before[$f]"; done
 avail=$(df --output=avail -B1 "$out" | tail -n 1)
 dd if=/dev/zero of="$out/filler" bs=$page count=$(((avail - slack * page) / page)) status=none 2>/dev/null || true
 

@@ -12,6 +12,10 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
+
+#include <algorithm>
+#include <thread>
 
 
 namespace sb {
@@ -76,8 +80,15 @@ ChannelImage readExr(const fs::path& file) {
     return true;
   }();
   (void)limited;
+  // OpenEXR decodes a file's ZIP blocks on its own thread pool, idle otherwise: a cached nightly
+  // reads 272 reference frames, and their decoding was most of its cached references' time.
+  static const int threads = [] {
+    const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    Imf::setGlobalThreadCount(n);
+    return n;
+  }();
   try {
-    Imf::InputFile in(file.c_str());
+    Imf::InputFile in(file.c_str(), threads);
     const Imath::Box2i dw = in.header().dataWindow();
     checkSize(file, dw, in.header().channels());
     // Before anything is allocated: a header may claim far more pixels than the file holds.

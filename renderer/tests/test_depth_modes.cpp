@@ -71,6 +71,31 @@ TEST(DepthModes, ReconstructedOriginsStayStill) {
   test::expectNoValidationMessages();
 }
 
+// Without jitter the raster's depth is the non-jittered one: the unjittered mode draws the G-buffer
+// once and traces, bit for bit, the rays a second, non-jittered G-buffer pass would give it (which
+// is what the jittered mode's single pass gives too, with a camera jittered by nothing).
+TEST(DepthModes, WithoutJitterTheRastersDepthIsTheNonJitteredOne) {
+  Scenario s = test::scenario("translucent_panes", Json{{"layers", 0}}, test::hardSunDown(),
+                              Json{{"camera", {{"eye", {0, 2, 6}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}}}, {"frames", 2}});
+  Scene scene = buildScene(s);
+  s.renderer.depthMode = DepthMode::Unjittered;
+  const FrameResult once = test::renderer().renderFrame(s, scene, 1);
+  EXPECT_FALSE(once.passMs.count("gbuffer_unjittered")) << "no jitter: the G-buffer is drawn once";
+  s.renderer.depthMode = DepthMode::Jittered;
+  const FrameResult single = test::renderer().renderFrame(s, scene, 1);
+  ASSERT_EQ(once.lights.size(), 1u);
+  EXPECT_EQ(once.lights[0].visibility, single.lights[0].visibility);
+  EXPECT_EQ(once.lights[0].hitT, single.lights[0].hitT);
+  EXPECT_EQ(once.depth, single.depth);
+  EXPECT_EQ(once.motion, single.motion);
+  ASSERT_EQ(once.position.size(), single.position.size());
+  for (size_t i = 0; i < once.position.size(); ++i) ASSERT_EQ(once.position[i], single.position[i]) << i;
+  s.renderer.depthMode = DepthMode::Unjittered;
+  s.jitter = JitterSequence::Halton23;
+  EXPECT_TRUE(test::renderer().renderFrame(s, scene, 1).passMs.count("gbuffer_unjittered")) << "under jitter it is drawn again";
+  test::expectNoValidationMessages();
+}
+
 }  // namespace
 }  // namespace sb
 

@@ -9,6 +9,7 @@ using test::Json;
 TEST(Timing, EveryPassIsTimed) {
   Scenario s = test::scenario("straight_edge_blocker", Json{{"edge_x", 0.25}}, test::hardSunDown());
   s.renderer.depthMode = DepthMode::Unjittered;
+  s.jitter = JitterSequence::Halton23;  // the non-jittered G-buffer pass runs only under jitter
   Scene scene = buildScene(s);
   FrameResult first = test::renderer().renderFrame(s, scene, 0);
   EXPECT_TRUE(first.passMs.count("blas")) << "a new scene builds its BLASes";

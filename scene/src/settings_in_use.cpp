@@ -152,7 +152,13 @@ void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettin
   refuseDelays(refuse, n, rs);
 }
 
-void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const RendererSettings& rs,
+// Why the non-jittered G-buffer pass does not run in a scenario whose renderer asks for it: with no
+// jitter the raster's own depth is already non-jittered, and drawing it twice would be waste.
+constexpr const char* kUnjitteredNeedsJitter =
+    "the non-jittered G-buffer pass runs only when the camera is jittered (jitter.sequence): without jitter the raster's own "
+    "depth is already non-jittered";
+
+void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const RendererSettings& rs, JitterSequence jitter,
                                       const std::vector<LightTrack>& lights, const std::vector<GeometrySpec>& geometry) {
   auto any = [&](auto has) { return std::any_of(lights.begin(), lights.end(), [&](const LightTrack& l) { return has(l.base.type); }); };
   const Node debug = renderer.child("debug");
@@ -160,6 +166,9 @@ void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const Ren
     r.error(debug.child("cone_scale"), "has no effect: no light of this scenario is a spot or rect light, whose cone it scales");
   if (!rs.debug.blasRefit && !anyDeforms(geometry))
     r.error(debug.child("blas_refit"), "has no effect: no geometry of this scenario deforms (animation.vertex_wave or a glTF clip), so no BLAS is ever refitted");
+  if (jitter == JitterSequence::None && rs.depthMode == DepthMode::Unjittered && rs.debug.delayMs.count("gbuffer_unjittered"))
+    r.error(debug.child("delay_ms").child("gbuffer_unjittered"),
+            std::string("a delay on pass \"gbuffer_unjittered\" would time a pass no frame has: ") + kUnjitteredNeedsJitter);
   if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
     r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
 }
@@ -181,6 +190,7 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
 
 std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::string_view pass) {
   if (auto why = untimedBy(s.child("renderer"), sc.renderer, pass)) return why;
+  if (findPass(pass) == Pass::GbufferUnjittered && sc.jitter == JitterSequence::None) return std::string(kUnjitteredNeedsJitter);
   // The renderer times "blas" only in frames that build or refit a BLAS: with no geometry that can
   // deform, that is the scenario's first frame alone. A glTF clip may move nodes only; it is let
   // through, and such a gate is inconclusive at run time with the reason.

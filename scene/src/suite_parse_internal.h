@@ -29,8 +29,8 @@ extern const EnumName<MaterialKind> kMaterialKinds[3];
 // path of the layer being parsed (a scenario's own, or a control's patch).
 void refuseUnusedRendererSettings(Reader& r, const Node& renderer, const RendererSettings& rs, const std::string& top);
 // debug.cone_scale and debug.range_scale where no light of the scenario has a cone or a range, and
-// debug.blas_refit where no geometry deforms.
-void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const RendererSettings& rs,
+// debug.blas_refit where no geometry deforms, a delay on the non-jittered G-buffer pass without jitter.
+void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const RendererSettings& rs, JitterSequence jitter,
                                       const std::vector<LightTrack>& lights, const std::vector<GeometrySpec>& geometry);
 // Why no pass of this scenario writes buffer `b`; nothing when one does. `scenario` is its node.
 std::optional<std::string> unwrittenBuffer(const Node& scenario, const Scenario& sc, BufferName b);

@@ -469,7 +469,7 @@ Scenario parseScenario(ParseContext& c, const Node& s, bool withControls) {
   if (Node g = s.child("geometry"); g.missing()) r.error(childPath(s.path(), "geometry"), "missing required geometry (at least one item)");
   else sc.geometry = parseGeometry(c, g);
   sc.renderer = parseRenderer(c, s.child("renderer"), s.path());
-  refuseDebugSettingsWithoutEffect(r, s.child("renderer"), sc.renderer, sc.lights, sc.geometry);
+  refuseDebugSettingsWithoutEffect(r, s.child("renderer"), sc.renderer, sc.jitter, sc.lights, sc.geometry);
   sc.reference = parseReference(c, s.child("reference"), sc.frames);
   sc.seeds = parseSeeds(c, s.child("seeds"));
   sc.gates = parseGates(c, s, s.child("gates"), sc, withControls);

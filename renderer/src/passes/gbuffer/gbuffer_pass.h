@@ -19,7 +19,8 @@
 namespace sb::passes {
 
 // Two entries of the frame graph: the raster's G-buffer (jittered camera), and the talk's fix 1, an extra
-// non-jittered one (depth_mode: unjittered) whose outputs replace the first's as what the shadow rays read.
+// non-jittered one (depth_mode: unjittered, with a jittered camera) whose outputs replace the first's as
+// what the shadow rays read.
 class GBufferPass final : public FramePass {
  public:
   // `pass` is what the timer calls it (gbuffer or gbuffer_unjittered); `camera` is shared::kCamera*.
@@ -33,7 +34,11 @@ class GBufferPass final : public FramePass {
 
   static const SlotTable& slots();
   static bool runsJittered(const FrameContext&) { return true; }
-  static bool runsUnjittered(const FrameContext& frame) { return frame.scenario.renderer.depthMode == DepthMode::Unjittered; }
+  // Without jitter the raster's own depth is the non-jittered one, bit for bit: drawing it again would
+  // double the G-buffer's cost (on Sponza 56 ms of a 146 ms frame on lavapipe) for the same image.
+  static bool runsUnjittered(const FrameContext& frame) {
+    return frame.scenario.renderer.depthMode == DepthMode::Unjittered && frame.scenario.jitter != JitterSequence::None;
+  }
   static std::unique_ptr<FramePass> makeJittered(const PassDeps& deps);
   static std::unique_ptr<FramePass> makeUnjittered(const PassDeps& deps);
  private:
