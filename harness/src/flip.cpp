@@ -14,6 +14,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -189,6 +190,35 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   return error;
 }
 
+void flip::sortAscending(std::vector<float>& values) {
+  const size_t n = values.size();
+  if (n < 2) return;
+  // A float's bits as an unsigned key in the float's order: negative numbers reversed below the rest.
+  std::vector<uint32_t> keys(n), swap(n);
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t b;
+    std::memcpy(&b, &values[i], sizeof b);
+    keys[i] = (b & 0x80000000u) ? ~b : b | 0x80000000u;
+  }
+  constexpr int kBits = 11;
+  constexpr uint32_t kBuckets = 1u << kBits;
+  std::vector<size_t> count(kBuckets);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (uint32_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
+    if (count[(keys[0] >> shift) & (kBuckets - 1)] == n) continue;  // one bucket: this digit orders nothing
+    size_t sum = 0;
+    for (size_t& c : count) sum += std::exchange(c, sum);
+    for (uint32_t k : keys) swap[count[(k >> shift) & (kBuckets - 1)]++] = k;
+    keys.swap(swap);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t k = keys[i];
+    const uint32_t b = (k & 0x80000000u) ? k & 0x7FFFFFFFu : ~k;
+    std::memcpy(&values[i], &b, sizeof b);
+  }
+}
+
 double flip::weightedPercentile(const std::vector<float>& sorted, double total, double fraction) {
   const double threshold = fraction * total;
   double running = 0.0;
@@ -209,7 +239,7 @@ FlipPool poolFlip(const std::vector<float>& errorMap, const std::vector<uint8_t>
   FlipPool p;
   p.count = values.size();
   if (values.empty()) return p;
-  std::sort(values.begin(), values.end());
+  flip::sortAscending(values);
   double sum = 0.0;
   for (float v : values) sum += v;
   p.mean = sum / static_cast<double>(values.size());

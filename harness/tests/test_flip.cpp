@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <limits>
+#include <random>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -193,6 +196,26 @@ std::vector<double> naiveFlip(const RgbImage& ref, const RgbImage& test, double 
 }
 
 // ---- Colour stages ----
+
+// poolFlip's sums run in sorted order, so its radix sort must give std::sort's order bit for bit.
+TEST(FlipPool, SortAscendingIsStdSortsOrder) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (size_t n : {0u, 1u, 2u, 17u, 2048u, 57600u}) {
+    std::vector<float> v(n);
+    for (float& x : v) x = rng() % 7 == 0 ? 0.0f : rng() % 5 == 0 ? std::floor(unit(rng) * 8.0f) / 8.0f : unit(rng);  // zeros, ties
+    for (size_t i = 0; i < n / 10; ++i) v[i] = -unit(rng) * 3.0f;  // negatives too
+    std::vector<float> want = v;
+    std::sort(want.begin(), want.end());
+    flip::sortAscending(v);
+    ASSERT_EQ(v.size(), want.size());
+    for (size_t i = 0; i < n; ++i) ASSERT_EQ(std::bit_cast<uint32_t>(v[i]), std::bit_cast<uint32_t>(want[i])) << "n " << n << " at " << i;
+  }
+  std::vector<float> z{0.0f, -0.0f, 1.0f, -1.0f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+  flip::sortAscending(z);
+  EXPECT_EQ(z, (std::vector<float>{-std::numeric_limits<float>::infinity(), -1.0f, -0.0f, 0.0f, 1.0f, std::numeric_limits<float>::infinity()}));
+  EXPECT_TRUE(std::signbit(z[2]));
+}
 
 TEST(FlipColor, SrgbTransferKnownValuesAndRoundTrip) {
   EXPECT_EQ(flip::srgbToLinear(0.0f), 0.0f);

@@ -175,6 +175,10 @@ float featureDifference(float edgeReference, float edgeTest, float pointReferenc
 // The final error: colour ^ (1 - feature).
 float combine(float colorError, float featureDifference);
 
+// Ascending order, as std::sort gives it (every number in the same place; a -0 comes before a +0,
+// negative NaNs first and positive ones last): an LSD radix sort on the bits, several times faster on a region's 10^4..10^6 values.
+void sortAscending(std::vector<float>& values);
+
 // The FLIP tool's weighted percentile of ascending values (see poolFlip).
 double weightedPercentile(const std::vector<float>& sortedValues, double total, double fraction);
 
