@@ -9,17 +9,8 @@
 set -euo pipefail
 sb=$1 flip=$2 golden=$3 work=$4 backend=$5
 rm -rf "$work" && mkdir -p "$work"
-if [[ $backend == sqlite ]]; then
-  uri=$work/results.sqlite
-  q() { sqlite3 -batch -noheader "$uri" "$1"; }
-else
-  base=$(cat "$6")
-  db=e2e_bench_$$_$RANDOM
-  psql "$base" -qAtc "CREATE DATABASE $db"
-  uri=${base%/*}/$db
-  q() { psql "$uri" -qAtc "$1"; }
-fi
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_helpers.sh"
+store_backend "$backend" "${6:-}"
 
 # A real binary's output, two repetitions, beside the golden report's run.
 mkdir -p "$work/real"

@@ -11,16 +11,8 @@ export MESA_SHADER_CACHE_DIR=$work/mesa-cache
 suite=$root/suites/smoke.json
 cache=$work/reference-cache
 
-if [[ $backend == sqlite ]]; then
-  uri=$work/results.sqlite
-  q() { sqlite3 -batch -noheader "$uri" "$1"; }
-else
-  base=$(cat "$5")
-  db=e2e_$$_$RANDOM
-  psql "$base" -qAtc "CREATE DATABASE $db"
-  uri=${base%/*}/$db
-  q() { psql "$uri" -qAtc "$1"; }
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_helpers.sh"
+store_backend "$backend" "${5:-}"
 run() { "$sb" run "$suite" --cache "$cache" --store "$uri" "$@"; }
 
 # Two shards at once, one run group.

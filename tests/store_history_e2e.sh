@@ -17,14 +17,8 @@ set -euo pipefail
 sb=$1 root=$2 work=$3 backend=$4
 rm -rf "$work" && mkdir -p "$work"
 export MESA_SHADER_CACHE_DIR=$work/mesa-cache
-if [[ $backend == sqlite ]]; then
-  uri=$work/results.sqlite
-else
-  base=$(cat "$5")
-  db=history_$$_$RANDOM
-  psql "$base" -qAtc "CREATE DATABASE $db"
-  uri=${base%/*}/$db
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_helpers.sh"
+store_backend "$backend" "${5:-}"
 # The same suite (same name, so the same series) healthy and slowed; 32 frames so that each run's
 # lower-quartile frame time is steady (docs/harness.md, "Cost gates from history").
 python3 - "$root/suites/smoke.json" "$work" <<'PY'
