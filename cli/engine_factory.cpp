@@ -4,9 +4,14 @@
 #include "shadowbench/reference/reference_cache.h"
 #include "shadowbench/renderer/renderer.h"
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
+#include <thread>
 
 namespace sb::cli {
 
@@ -78,12 +83,14 @@ class EmbreeEngine : public ReferenceEngine {
     auto it = mEntries.find(key);
     if (it == mEntries.end()) it = mEntries.emplace(key, mCache.get(scenario)).first;
     // A scenario's controls, seed offsets and curves ask for the same frames again, one after the
-    // other: the latest key's decoded frames are kept, so each EXR is read once per scenario.
-    if (key != mDecodedKey) mDecoded.clear(), mDecodedKey = key;
-    if (auto d = mDecoded.find(frame); d != mDecoded.end()) return d->second;
-    for (const reference::FrameFiles& f : it->second.frames) {
-      if (f.frame == frame) return mDecoded.emplace(frame, ReferenceFrame{readExr(f.exr), it->second.fromCache}).first->second;
+    // other: the latest key's decoded frames are kept, so each EXR is read once per scenario, all of
+    // them at its first frame.
+    if (key != mDecodedKey) {
+      mDecoded.clear(), mDecodedKey.clear();
+      decodeAll(it->second);
+      mDecodedKey = key;
     }
+    if (auto d = mDecoded.find(frame); d != mDecoded.end()) return d->second;
     throw std::runtime_error("the reference of " + scenario.name + " has no frame " + std::to_string(frame));
   }
 
@@ -99,6 +106,32 @@ class EmbreeEngine : public ReferenceEngine {
   }
 
  private:
+  // Every frame of the entry at once, one file per core: OpenEXR's own threads share out a file's ZIP
+  // blocks, but not the opening, header checks and copies around them. The first error (by frame)
+  // is the one thrown.
+  void decodeAll(const reference::CacheEntry& entry) {
+    const size_t n = entry.frames.size();
+    std::vector<std::optional<ChannelImage>> images(n);
+    std::vector<std::exception_ptr> errors(n);
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+      for (size_t i; (i = next++) < n;) {
+        try {
+          images[i] = readExr(entry.frames[i].exr);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (unsigned t = 1; t < std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), n); ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& t : helpers) t.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (size_t i = 0; i < n; ++i) mDecoded.emplace(entry.frames[i].frame, ReferenceFrame{std::move(*images[i]), entry.fromCache});
+  }
+
   reference::ReferenceCache mCache;
   std::map<std::string, reference::CacheEntry> mEntries;
   std::string mDecodedKey;
