@@ -144,7 +144,9 @@ int recordBenchmarks(const StoreOptions& o) {
   if (!o.device.empty()) with.device.name = o.device;
   const RunInfo run = benchRunOf(with, files);
   auto s = openStore(o);
-  if (s->run(run.id)) {
+  if (std::optional<store::StoredRun> had = s->run(run.id)) {
+    if (!had->complete)
+      throw store::StoreError(s->where() + ": run " + run.id + " is there but incomplete (an earlier recording stopped midway), so no history reads it");
     std::cout << "run " << run.id << " is already in " << s->where() << ": a run is stored once\n";
     return kExitOk;
   }

@@ -3,7 +3,7 @@
 # measured with, in a SQLite file or on the `postgres` fixture's server. A real benchmark binary's
 # output is read (repetitions as samples, counters as metrics); a 30% step in a benchmark's time is
 # found as a change point, and the same noise without the step finds none; recording a folder twice
-# writes it once; a malformed file is refused with exit code 2, naming the file and field, and the
+# writes it once (and says so of one an earlier recording left incomplete); a malformed file is refused with exit code 2, naming the file and field, and the
 # store is left as it was.
 # Usage: store_bench_e2e.sh SHADOWBENCH FLIP_BENCH GOLDEN_REPORT WORK sqlite|postgres [URI_FILE]
 set -euo pipefail
@@ -28,6 +28,14 @@ python3 -c "import json, sys; s = json.loads(sys.argv[1]); assert len(s) == 2 an
   fail "the Mpixels/s counter is not a metric"
 again=$("$sb" store bench "$work/real" --with-run "$work/run" --store "$uri")
 grep -q 'is already in .*: a run is stored once' <<<"$again" || fail "recorded twice: $again"
+# One that an earlier recording left incomplete is said, exit 5, not taken for a stored run.
+q "UPDATE runs SET complete = 0 WHERE id = '20261213-165500-ab12-bench'" >/dev/null
+set +e
+"$sb" store bench "$work/real" --with-run "$work/run" --store "$uri" 2>"$work/incomplete.log"
+code=$?
+set -e
+[[ $code -eq 5 ]] && grep -q 'run 20261213-165500-ab12-bench is there but incomplete' "$work/incomplete.log" || fail "an incomplete run: exit $code"
+q "UPDATE runs SET complete = 1 WHERE id = '20261213-165500-ab12-bench'" >/dev/null
 
 # Sixteen nights of one benchmark from the real file's format: 2% noise, and on one branch a 30% step
 # after the tenth. Each branch is a series of its own.
