@@ -150,13 +150,73 @@ RgbImage greyFromLinear(const std::vector<float>& linear, uint32_t width, uint32
   return image;
 }
 
-std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test, const FlipOptions& o) {
-  checkImage(reference, "reference");
-  checkImage(test, "test");
+namespace {
+
+void checkSameSize(const RgbImage& reference, const RgbImage& test) {
   if (reference.width != test.width || reference.height != test.height)
     throw std::invalid_argument("FLIP: the reference is " + std::to_string(reference.width) + "x" +
                                 std::to_string(reference.height) + ", the test " + std::to_string(test.width) + "x" +
                                 std::to_string(test.height));
+}
+
+// The per-pixel combination of the two images' planes, with equal neighbours computed once.
+std::vector<float> combinePlanes(const ImageWork& ref, const ImageWork& tst, size_t pixels) {
+  const float cmax = flip::maxColorError();
+  std::vector<float> error(pixels);
+  forEachPixelReusing<10>(
+      error.size(),
+      [&](size_t i) {
+        const glm::vec3 a = ref.colour.filtered(i), b = tst.colour.filtered(i);
+        return std::array<float, 10>{a.x, a.y, a.z, b.x, b.y, b.z, ref.features.edge[i], tst.features.edge[i],
+                                     ref.features.point[i], tst.features.point[i]};
+      },
+      [&](const std::array<float, 10>& v) {
+        const float color = flip::colorError({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, cmax);
+        return flip::combine(color, flip::featureDifference(v[6], v[7], v[8], v[9]));
+      },
+      [&](size_t i, float e) { error[i] = e; });
+  return error;
+}
+
+}  // namespace
+
+struct FlipReference::State {
+  uint32_t width = 0, height = 0;
+  float ppd = 0.0f;
+  ImageWork planes;
+};
+
+FlipReference::FlipReference(const RgbImage& reference, const FlipOptions& o) : mState(std::make_unique<State>()) {
+  checkImage(reference, "reference");
+  mState->width = reference.width;
+  mState->height = reference.height;
+  mState->ppd = static_cast<float>(o.pixelsPerDegree);
+  if (reference.pixelCount() == 0) return;
+  runImage(reference, mState->planes, reference.width, reference.height, flip::spatialFilters(mState->ppd), flip::featureFilters(mState->ppd));
+}
+
+FlipReference::~FlipReference() = default;
+FlipReference::FlipReference(FlipReference&&) noexcept = default;
+FlipReference& FlipReference::operator=(FlipReference&&) noexcept = default;
+
+std::vector<float> flipErrorMap(const FlipReference& reference, const RgbImage& test) {
+  const FlipReference::State& r = *reference.mState;
+  checkImage(test, "test");
+  checkSameSize(RgbImage{r.width, r.height, {}}, test);
+  if (test.pixelCount() == 0) return {};
+  std::unique_ptr<Work> work = workPool().take();
+  struct Return {
+    std::unique_ptr<Work>& w;
+    ~Return() { workPool().give(std::move(w)); }
+  } giveBack{work};
+  runImage(test, work->test, r.width, r.height, flip::spatialFilters(r.ppd), flip::featureFilters(r.ppd));
+  return combinePlanes(r.planes, work->test, test.pixelCount());
+}
+
+std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test, const FlipOptions& o) {
+  checkImage(reference, "reference");
+  checkImage(test, "test");
+  checkSameSize(reference, test);
   const uint32_t w = reference.width, h = reference.height;
   const float ppd = static_cast<float>(o.pixelsPerDegree);
   const flip::SpatialFilters spatial = flip::spatialFilters(ppd);
@@ -172,22 +232,7 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   ImageWork& tst = work->test;
   tbb::parallel_invoke([&] { runImage(reference, ref, w, h, spatial, features); },
                        [&] { runImage(test, tst, w, h, spatial, features); });
-  const float cmax = flip::maxColorError();
-
-  std::vector<float> error(reference.pixelCount());
-  forEachPixelReusing<10>(
-      error.size(),
-      [&](size_t i) {
-        const glm::vec3 a = ref.colour.filtered(i), b = tst.colour.filtered(i);
-        return std::array<float, 10>{a.x, a.y, a.z, b.x, b.y, b.z, ref.features.edge[i], tst.features.edge[i],
-                                     ref.features.point[i], tst.features.point[i]};
-      },
-      [&](const std::array<float, 10>& v) {
-        const float color = flip::colorError({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, cmax);
-        return flip::combine(color, flip::featureDifference(v[6], v[7], v[8], v[9]));
-      },
-      [&](size_t i, float e) { error[i] = e; });
-  return error;
+  return combinePlanes(ref, tst, reference.pixelCount());
 }
 
 void flip::sortAscending(std::vector<float>& values) {

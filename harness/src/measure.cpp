@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <optional>
 
@@ -80,8 +81,47 @@ bool isImageMetric(std::string_view name) {
 
 bool isFlipMetric(std::string_view name) { return isImageMetric(name) && name.starts_with("flip_"); }
 
+bool sameBytes(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// The reference's half of FLIP, done again only when a frame's reference differs in its bytes from
+// the last one's: a still view's references are the same image at every frame.
+struct FlipReferenceCache {
+  const std::vector<float>* from = nullptr;
+  std::optional<FlipReference> prepared;
+
+  const FlipReference& of(const std::vector<float>& v, uint32_t w, uint32_t h, const FlipOptions& o) {
+    if (!from || !sameBytes(*from, v)) {
+      prepared.emplace(greyFromLinear(v, w, h), o);
+      from = &v;
+    }
+    return *prepared;
+  }
+};
+
+// The regions' masks, made again only when a frame's reference V, coverage or depth differ in their
+// bytes from the last one's.
+struct RegionMaskCache {
+  const std::vector<float> *v = nullptr, *coverage = nullptr, *depth = nullptr;
+  std::vector<RegionMask> masks;
+
+  const std::vector<RegionMask>& of(const std::vector<float>& refV, const ChannelImage& ref, const Scenario& s, const RegionOptions& o) {
+    const std::vector<float>& c = ref.at(kCoverageChannel);
+    const std::vector<float>& d = ref.at(kDepthChannel);
+    if (!v || !sameBytes(*v, refV) || !sameBytes(*coverage, c) || !sameBytes(*depth, d)) {
+      masks.clear();
+      for (Region region : kRegions) masks.push_back(regionMask(region, refV, c, d, s.width, s.height, o));
+      v = &refV, coverage = &c, depth = &d;
+    }
+    return masks;
+  }
+};
+
 void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
+    FlipReferenceCache flipReference;
+    RegionMaskCache regions;
     for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
       const bool ppd = buffer == BufferName::Visibility && wants(o, {"flip_ppd"});
       if (!wants(o, isImageMetric, buffer) && !ppd) continue;
@@ -98,9 +138,11 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
         }
         // FLIP's error map is one per frame; the regions only choose which pixels are pooled.
         std::vector<float> flipMap;
-        if (flip) flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.flip);
-        for (Region region : kRegions) {
-          RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
+        if (flip) flipMap = flipErrorMap(flipReference.of(*refV, s.width, s.height, o.flip), greyFromLinear(*test, s.width, s.height));
+        const std::vector<RegionMask>& masks = regions.of(*refV, ref.buffers, s, regionOptions(s, o));
+        for (size_t r = 0; r < std::size(kRegions); ++r) {
+          const Region region = kRegions[r];
+          const RegionMask& mask = masks[r];
           for (auto& [name, value] : imageMetrics(*test, *refV, mask, s.width, s.height, o.image))
             perFrame[metricKey(name, buffer, region, light)].push_back(value);
           if (!flip) continue;

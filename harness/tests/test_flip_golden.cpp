@@ -51,9 +51,11 @@ TEST_P(FlipGolden, EveryPixelIsNvidiasBitForBit) {
   const std::string name = GetParam();
   const RgbImage reference = readPng(kData / (name + "-reference.png")), test = readPng(kData / (name + "-test.png"));
   const std::vector<float> expected = readMap(kData / (name + ".nvflip.f32"), reference.pixelCount());
-  // Twice: the second call runs on the planes the first left behind.
-  for (int call = 0; call < 2; ++call) {
-    const std::vector<float> map = flipErrorMap(reference, test);
+  // Twice: the second call runs on the planes the first left behind. Then twice more against a
+  // prepared reference (FlipReference), the harness's path for a still view's frames.
+  const FlipReference prepared(reference);
+  for (int call = 0; call < 4; ++call) {
+    const std::vector<float> map = call < 2 ? flipErrorMap(reference, test) : flipErrorMap(prepared, test);
     ASSERT_EQ(map.size(), expected.size());
     size_t differing = 0, first = map.size();
     for (size_t i = 0; i < map.size(); ++i) {

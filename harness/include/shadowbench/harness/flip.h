@@ -22,6 +22,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace sb {
@@ -48,6 +49,25 @@ RgbImage greyFromLinear(const std::vector<float>& linear, uint32_t width, uint32
 // The per-pixel LDR-FLIP error in [0, 1]. Throws std::invalid_argument when the images differ in
 // size or their buffers do not match their dimensions.
 std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test, const FlipOptions& o = {});
+
+// A reference image with its half of FLIP done (colour planes filtered, features found), for a
+// caller that compares several test images with one reference: the harness's still views have the
+// same reference at every frame. flipErrorMap(reference, test) gives the two-image call's map bit
+// for bit. One call at a time per FlipReference.
+class FlipReference {
+ public:
+  explicit FlipReference(const RgbImage& reference, const FlipOptions& o = {});
+  ~FlipReference();
+  FlipReference(FlipReference&&) noexcept;
+  FlipReference& operator=(FlipReference&&) noexcept;
+
+ private:
+  friend std::vector<float> flipErrorMap(const FlipReference& reference, const RgbImage& test);
+  struct State;
+  std::unique_ptr<State> mState;
+};
+
+std::vector<float> flipErrorMap(const FlipReference& reference, const RgbImage& test);
 
 // The bytes of the planes flipErrorMap keeps between calls (eight per image and call in flight, of
 // the largest size seen): what an evaluation needs beyond its two inputs and the map it returns.
