@@ -152,6 +152,12 @@ RgbImage greyFromLinear(const std::vector<float>& linear, uint32_t width, uint32
 
 namespace {
 
+// One call's planes from the pool, given back when the call ends, by an exception too.
+struct PooledWork {
+  std::unique_ptr<Work> work = workPool().take();
+  ~PooledWork() { workPool().give(std::move(work)); }
+};
+
 void checkSameSize(const RgbImage& reference, const RgbImage& test) {
   if (reference.width != test.width || reference.height != test.height)
     throw std::invalid_argument("FLIP: the reference is " + std::to_string(reference.width) + "x" +
@@ -204,11 +210,8 @@ std::vector<float> flipErrorMap(const FlipReference& reference, const RgbImage& 
   checkImage(test, "test");
   checkSameSize(RgbImage{r.width, r.height, {}}, test);
   if (test.pixelCount() == 0) return {};
-  std::unique_ptr<Work> work = workPool().take();
-  struct Return {
-    std::unique_ptr<Work>& w;
-    ~Return() { workPool().give(std::move(w)); }
-  } giveBack{work};
+  PooledWork pooled;
+  Work* work = pooled.work.get();
   runImage(test, work->test, r.width, r.height, flip::spatialFilters(r.ppd), flip::featureFilters(r.ppd));
   return combinePlanes(r.planes, work->test, test.pixelCount());
 }
@@ -223,11 +226,8 @@ std::vector<float> flipErrorMap(const RgbImage& reference, const RgbImage& test,
   const flip::FeatureFilters features = flip::featureFilters(ppd);
   if (reference.pixelCount() == 0) return {};
 
-  std::unique_ptr<Work> work = workPool().take();
-  struct Return {
-    std::unique_ptr<Work>& w;
-    ~Return() { workPool().give(std::move(w)); }
-  } giveBack{work};
+  PooledWork pooled;
+  Work* work = pooled.work.get();
   ImageWork& ref = work->reference;
   ImageWork& tst = work->test;
   tbb::parallel_invoke([&] { runImage(reference, ref, w, h, spatial, features); },
