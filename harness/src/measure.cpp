@@ -118,10 +118,19 @@ struct RegionMaskCache {
   }
 };
 
-void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
+// Per light, what the sections derive from a reference frame, shared between them: the image
+// metrics' frames, the accumulated buffer and the temporal statistics all start from the same
+// reference in a still view.
+struct ReferenceDerived {
+  FlipReferenceCache flip;
+  RegionMaskCache regions;
+};
+
+void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived,
+                            MetricMap& out) {
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
-    FlipReferenceCache flipReference;
-    RegionMaskCache regions;
+    FlipReferenceCache& flipReference = derived[light].flip;
+    RegionMaskCache& regions = derived[light].regions;
     for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
       const bool ppd = buffer == BufferName::Visibility && wants(o, {"flip_ppd"});
       if (!wants(o, isImageMetric, buffer) && !ppd) continue;
@@ -171,7 +180,8 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
 // The mean of the timed frames against the reference, for a still scenario: the converged estimate,
 // whose error is the renderer's bias (a light sampled at the wrong size, a miscounted layer) with
 // the noise of single frames averaged away.
-void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
+void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived,
+                        MetricMap& out) {
   if (m.references.empty() || m.frames.empty() || !wants(o, isImageMetric, BufferName::Accumulated)) return;
   const bool flip = wants(o, isFlipMetric, BufferName::Accumulated);
   const ReferenceFrame& ref = m.references.begin()->second;
@@ -199,9 +209,11 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     std::vector<float> mean(sum.size());
     for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / static_cast<double>(frames));
     std::vector<float> flipMap;
-    if (flip) flipMap = flipErrorMap(greyFromLinear(*refV, s.width, s.height), greyFromLinear(mean, s.width, s.height), o.flip);
-    for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, ref.buffers.at(kCoverageChannel), ref.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
+    if (flip) flipMap = flipErrorMap(derived[light].flip.of(*refV, s.width, s.height, o.flip), greyFromLinear(mean, s.width, s.height));
+    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, ref.buffers, s, regionOptions(s, o));
+    for (size_t r = 0; r < std::size(kRegions); ++r) {
+      const Region region = kRegions[r];
+      const RegionMask& mask = masks[r];
       for (auto& [name, value] : imageMetrics(mean, *refV, mask, s.width, s.height, o.image))
         out[metricKey(name, BufferName::Accumulated, region, light)] = value;
       if (!flip) continue;
@@ -211,7 +223,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
   }
 }
 
-void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o, MetricMap& out) {
+void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived, MetricMap& out) {
   if (m.references.empty() || m.frames.size() < 2) return;
   if (!wants(o, {"temporal_std_mean", "temporal_std_p99", "temporal_change_mean", "temporal_std_excess"})) return;
   const ReferenceFrame& first = m.references.begin()->second;
@@ -219,15 +231,17 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     const std::vector<float>* refV = first.buffers.find(channelName(LightChannel::Visibility, light));
     if (!refV) continue;
-    for (Region region : kRegions) {
-      RegionMask mask = regionMask(region, *refV, first.buffers.at(kCoverageChannel), first.buffers.at(kDepthChannel), s.width, s.height, regionOptions(s, o));
-      std::vector<std::vector<float>> frames;
-      for (const RenderedFrame& f : m.frames) {
-        if (const auto* c = bufferChannel(f.buffers, BufferName::Visibility, light)) frames.push_back(*c);
-      }
-      std::vector<std::vector<float>> refFrames;
-      for (const auto& [k, r] : m.references)
-        if (const auto* c = r.buffers.find(channelName(LightChannel::Visibility, light))) refFrames.push_back(*c);
+    std::vector<std::vector<float>> frames;
+    for (const RenderedFrame& f : m.frames) {
+      if (const auto* c = bufferChannel(f.buffers, BufferName::Visibility, light)) frames.push_back(*c);
+    }
+    std::vector<std::vector<float>> refFrames;
+    for (const auto& [k, r] : m.references)
+      if (const auto* c = r.buffers.find(channelName(LightChannel::Visibility, light))) refFrames.push_back(*c);
+    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, first.buffers, s, regionOptions(s, o));
+    for (size_t r = 0; r < std::size(kRegions); ++r) {
+      const Region region = kRegions[r];
+      const RegionMask& mask = masks[r];
       TemporalStats renderer = temporalStats(frames, mask);
       TemporalStats reference;
       if (refFrames.size() >= 2) {
@@ -461,9 +475,10 @@ std::map<std::string, PassStats> passStats(const Measurements& m) {
 
 MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions& o) {
   MetricMap out;
-  imageMetricsAllRegions(s, m, o, out);
-  accumulatedMetrics(s, m, o, out);
-  temporal(s, m, o, out);
+  std::vector<ReferenceDerived> derived(s.lights.size());
+  imageMetricsAllRegions(s, m, o, derived, out);
+  accumulatedMetrics(s, m, o, derived, out);
+  temporal(s, m, o, derived, out);
   lag(s, m, o, out);
   reprojected(s, m, o, out);
   costs(s, m, out);

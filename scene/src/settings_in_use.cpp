@@ -129,12 +129,12 @@ std::optional<std::string> untimedBy(const Node& renderer, const RendererSetting
   return std::nullopt;
 }
 
-// A debug delay on a pass this scenario never runs would add its time to nothing.
 // A vertex wave or a glTF clip may deform meshes: what BLAS refits (and their timing) need.
 bool anyDeforms(const std::vector<GeometrySpec>& geometry) {
   return std::any_of(geometry.begin(), geometry.end(), [](const GeometrySpec& g) { return g.animation.vertexWave || g.animation.gltf; });
 }
 
+// A debug delay on a pass this scenario never runs would add its time to nothing.
 void refuseDelays(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
   Node delay = n.child("debug").child("delay_ms");
   for (const auto& [pass, ms] : rs.debug.delayMs)
