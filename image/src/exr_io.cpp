@@ -73,16 +73,12 @@ ChannelImage readExr(const fs::path& file) {
   std::error_code ec;  // a name too long for the file system is no such file too, not an exception
   if (!fs::is_regular_file(file, ec)) throw InputError(file.string(), "", "no such file");
   checkExrHeader(file);
-  // OpenEXR's own limit on a side, checked as it reads the header, before it sizes its offset tables
-  // by the data window; checkSize below adds the limits on pixels and channels.
-  static const bool limited = [] {
-    Imf::Header::setMaxImageSize(static_cast<int>(kMaxFrameSide), static_cast<int>(kMaxFrameSide));
-    return true;
-  }();
-  (void)limited;
-  // OpenEXR decodes a file's ZIP blocks on its own thread pool, idle otherwise: a cached nightly
-  // reads 272 reference frames, and their decoding was most of its cached references' time.
+  // OpenEXR's process-wide settings, once. Its own limit on a side, checked as it reads the header,
+  // before it sizes its offset tables by the data window (checkSize below adds the limits on pixels
+  // and channels). And its thread pool, idle otherwise, which decodes a file's ZIP blocks: a cached
+  // nightly reads 224 reference frames, and their decoding was most of its cached references' time.
   static const int threads = [] {
+    Imf::Header::setMaxImageSize(static_cast<int>(kMaxFrameSide), static_cast<int>(kMaxFrameSide));
     const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     Imf::setGlobalThreadCount(n);
     return n;

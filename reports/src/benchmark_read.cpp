@@ -4,11 +4,11 @@
 
 #include "shadowbench/harness/statistics.h"
 #include "shadowbench/vocabulary/exit_codes.h"
+#include "shadowbench/vocabulary/files.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -54,17 +54,10 @@ std::string utcDate(const std::string& date, const Reader& r) {
   return utcIso(timegm(&t) - offset);
 }
 
-}  // namespace
+constexpr const char* kWhat = "Google Benchmark's JSON";
 
-BenchmarkFile readBenchmarkText(const std::string& text, const std::string& name, const std::string& binary) {
+BenchmarkFile readBenchmarkJson(const Json& doc, const std::string& name, const std::string& binary) {
   Reader r{name};
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(name, "", std::string("not JSON: ") + e.what());
-  }
-  if (!doc.is_object()) throw InputError(name, "", "expected Google Benchmark's JSON object (context, benchmarks)");
   const Json& context = r.obj(doc, "context", "");
   BenchmarkFile out;
   out.date = utcDate(r.str(context, "date", "context"), r);
@@ -111,6 +104,12 @@ BenchmarkFile readBenchmarkText(const std::string& text, const std::string& name
   return out;
 }
 
+}  // namespace
+
+BenchmarkFile readBenchmarkText(const std::string& text, const std::string& name, const std::string& binary) {
+  return readBenchmarkJson(parseJsonObject(text, name, kWhat), name, binary);
+}
+
 std::vector<BenchmarkFile> readBenchmarkFolder(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "not a folder of Google Benchmark JSON files (<binary>.json)");
@@ -120,12 +119,7 @@ std::vector<BenchmarkFile> readBenchmarkFolder(const std::filesystem::path& dir)
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError(dir.string(), "", "no <binary>.json here: run ci/bench with BENCH_OUT set to this folder");
   std::vector<BenchmarkFile> out;
-  for (const fs::path& f : files) {
-    std::ifstream in(f, std::ios::binary);
-    std::stringstream ss;
-    if (!(ss << in.rdbuf())) throw InputError(f.string(), "", "cannot be read");
-    out.push_back(readBenchmarkText(ss.str(), f.string(), f.stem().string()));
-  }
+  for (const fs::path& f : files) out.push_back(readBenchmarkJson(readJsonObjectFile(f, kWhat), f.string(), f.stem().string()));
   return out;
 }
 

@@ -130,14 +130,7 @@ ScenarioResult scenarioFrom(const Json& s, const Reader& r, const std::string& a
 ReadReport readReport(const std::filesystem::path& path) { return readReportJson(readJsonObjectFile(path, "a report"), path.string()); }
 
 ReadReport readReportText(const std::string& text, const std::string& name) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {
-    throw InputError(name, "", std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) throw InputError(name, "", "expected a report object");
-  return readReportJson(j, name);
+  return readReportJson(parseJsonObject(text, name, "a report"), name);
 }
 
 ReadReport readReportJson(const nlohmann::ordered_json& j, const std::string& name) {

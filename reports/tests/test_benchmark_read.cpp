@@ -124,7 +124,7 @@ TEST(BenchmarkRead, MalformedFilesNameTheFileAndField) {
     readBenchmarkText("{\"context\": ", "y.json", "y");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("y.json: not JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("y.json: not valid JSON"), std::string::npos) << e.what();
   }
 }
 

@@ -122,7 +122,9 @@ TEST_P(Ingest, ARunsBenchmarksAreStoredAsItsBenchRun) {
   EXPECT_EQ(bench->info.group, store->run("run-1")->info.groupOrId());
   EXPECT_EQ(bench->info.start, "2026-12-13T17:01:00Z");
   EXPECT_EQ(store->scenarioStatuses("run-1-bench"), (std::map<std::string, Status>{{"bench/flip_bench", Status::Pass}}));
-  store::SeriesKey key{"bench", "flip_bench"};
+  store::SeriesKey key;
+  key.suite = "bench";
+  key.scenario = "flip_bench";
   std::vector<store::HistoryEntry> h = store->history(key, 10);
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h[0].passes.at("BM_FlipErrorMap/640/360").samplesMs, std::vector<double>{18.5});

@@ -21,13 +21,17 @@ nlohmann::ordered_json readJsonObjectFile(const fs::path& path, const char* what
   if (!in) throw InputError(file, "", "no such file, or it cannot be read");
   std::stringstream ss;
   ss << in.rdbuf();
+  return parseJsonObject(ss.str(), file, what);
+}
+
+nlohmann::ordered_json parseJsonObject(const std::string& text, const std::string& name, const char* what) {
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(ss.str());
+    j = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::ordered_json::exception& e) {
-    throw InputError(file, "", std::string("not valid JSON: ") + e.what());
+    throw InputError(name, "", std::string("not valid JSON: ") + e.what());
   }
-  if (!j.is_object()) throw InputError(file, "", std::string("expected ") + what + " object");
+  if (!j.is_object()) throw InputError(name, "", std::string("expected ") + what + " object");
   return j;
 }
 

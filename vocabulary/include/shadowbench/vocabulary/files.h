@@ -13,6 +13,8 @@ namespace sb {
 // The whole JSON file, or an InputError: missing, unreadable, not JSON, or not an object at the top.
 // `what` names the expected object in the message ("a report", "a baseline").
 nlohmann::ordered_json readJsonObjectFile(const std::filesystem::path& file, const char* what);
+// The same of a text already read (an upload), `name` naming it in the message.
+nlohmann::ordered_json parseJsonObject(const std::string& text, const std::string& name, const char* what);
 
 // Writes `text` to `file` atomically; throws std::runtime_error naming the file when it cannot.
 void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
