@@ -149,6 +149,7 @@ ChannelImage frameChannels(const FrameResult& f) {
     img.add(channelName(LightChannel::HitT, i)) = f.lights[i].hitT;
     img.add(channelName(LightChannel::Rays, i)) = f.lights[i].rays;
     if (!f.lights[i].denoised.empty()) img.add(channelName(LightChannel::Denoised, i)) = f.lights[i].denoised;
+    if (!f.lights[i].shadowmap.empty()) img.add(channelName(LightChannel::Shadowmap, i)) = f.lights[i].shadowmap;
   }
   img.add(std::string(kCoverageChannel)) = f.coverage;
   img.add(std::string(kDepthChannel)) = f.depth;

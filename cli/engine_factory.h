@@ -14,8 +14,9 @@ struct EngineOptions {
   std::string cache;   // reference cache folder; empty for the default
 };
 
-// A frame's buffers as named channels (the EXR and the runner see the same): V.i, hitT.i, rays.i and
-// denoised.i per light (denoised where the denoiser ran), coverage, depth, N.X/Y/Z, P.X/Y/Z, motion.X/Y.
+// A frame's buffers as named channels (the EXR and the runner see the same): V.i, hitT.i, rays.i,
+// denoised.i and shadowmap.i per light (where the denoiser and the shadow maps ran), coverage, depth,
+// N.X/Y/Z, P.X/Y/Z, motion.X/Y.
 ChannelImage frameChannels(const FrameResult& f);
 
 // The Vulkan renderer behind the runner's interface. Its counters: rays_cast (and .light<i>),

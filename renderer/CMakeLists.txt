@@ -15,7 +15,8 @@ set(SB_SHADER_DEPS
   ${SB_SHADER_DIR}/shadow_common.glsl
   ${SB_SHADER_DIR}/layers.glsl
   ${SB_SHADER_DIR}/hit_common.glsl
-  ${SB_SHADER_DIR}/material.glsl)
+  ${SB_SHADER_DIR}/material.glsl
+  ${SB_SHADER_DIR}/shading_position.glsl)
 function(sb_compile_shader name source)
   set(out ${SB_SPIRV_DIR}/${name}.spv)
   set(defines "")
@@ -37,6 +38,9 @@ sb_compile_shader(opaque_rahit opaque.rahit)
 sb_compile_shader(alpha_rahit alpha.rahit)
 sb_compile_shader(translucent_rahit translucent.rahit)
 sb_compile_shader(denoise_comp denoise.comp)
+sb_compile_shader(shadow_map_vert shadow_map.vert)
+sb_compile_shader(shadow_map_frag shadow_map.frag)
+sb_compile_shader(shadow_map_comp shadow_map.comp)
 # One raygen source per phase, compiled once per light type (kLight* in sampling.h); the ray-query
 # variant's compute shader the same way.
 foreach(phase 1 2)

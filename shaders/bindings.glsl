@@ -16,7 +16,7 @@ layout(std430, set = 0, binding = kBindTexels) readonly buffer TexelBlock { uint
 layout(push_constant) uniform PushBlock { PushConstants pc; };
 
 // The passes' buffers. Each is writable only in the pass that writes it (the shader defines
-// SB_WRITES_SHADOWS or SB_WRITES_DENOISED before including this file) and readonly everywhere else:
+// SB_WRITES_SHADOWS, SB_WRITES_DENOISED or SB_WRITES_SHADOWMAP before including this file) and readonly everywhere else:
 // the vertex stage may not even declare a writable storage buffer without vertexPipelineStoresAndAtomics.
 // The TLAS is declared in shadow_common.glsl, since only the ray-tracing shaders enable its type.
 #ifdef SB_WRITES_SHADOWS
@@ -28,6 +28,11 @@ layout(push_constant) uniform PushBlock { PushConstants pc; };
 #define SB_DENOISE_OUT
 #else
 #define SB_DENOISE_OUT readonly
+#endif
+#ifdef SB_WRITES_SHADOWMAP
+#define SB_SHADOWMAP_OUT
+#else
+#define SB_SHADOWMAP_OUT readonly
 #endif
 layout(std430, set = 0, binding = kBindLights) readonly buffer LightBlock { ShadowLight lights[]; };
 layout(std430, set = 0, binding = kBindDepth) readonly buffer DepthBlock { float depth[]; };
@@ -41,4 +46,8 @@ layout(std430, set = 0, binding = kBindPhase1) SB_SHADOW_OUT buffer Phase1Block 
 layout(std430, set = 0, binding = kBindCounters) SB_SHADOW_OUT buffer CounterBlock { uint counters[]; };
 layout(std430, set = 0, binding = kBindDenoiseScratch) SB_DENOISE_OUT buffer ScratchBlock { vec2 scratch[]; };  // (V along x, radius)
 layout(std430, set = 0, binding = kBindDenoised) SB_DENOISE_OUT buffer DenoisedBlock { float denoised[]; };
+layout(std430, set = 0, binding = kBindShadowMapLights) readonly buffer ShadowMapLightBlock { ShadowMapLight smLights[]; };
+layout(std430, set = 0, binding = kBindShadowMapViews) readonly buffer ShadowMapViewBlock { ShadowMapView smViews[]; };
+layout(std430, set = 0, binding = kBindShadowAtlas) readonly buffer ShadowAtlasBlock { float shadowAtlas[]; };  // depth per texel
+layout(std430, set = 0, binding = kBindShadowMap) SB_SHADOWMAP_OUT buffer ShadowMapBlock { float shadowmap[]; };
 #endif

@@ -14,6 +14,7 @@
 #extension GL_GOOGLE_include_directive : require
 #define SB_WRITES_SHADOWS
 #include "bindings.glsl"
+#include "shading_position.glsl"
 
 layout(set = 0, binding = kBindTlas) uniform accelerationStructureEXT tlas;
 
@@ -28,24 +29,6 @@ ShadowLight currentLight() {
 }
 
 #if SB_PHASE == 1
-// World position of the shading depth at the pixel centre. Reconstructed mode rebuilds the non-jittered
-// depth-buffer value from the jittered one and its screen-space derivatives: the jittered image is the
-// non-jittered one moved by +jitter pixels, so d0(c) = d(c + j) ~ d(c) + ddx * j.x + ddy * j.y, exact
-// inside one planar triangle (the depth-buffer value is affine in screen space there). Camera-relative:
-// the inverse camera has no translation, so the rebuilt offset from the eye is good to its own size
-// times the float epsilon, and one rounding of eye + offset is all that the distance from the world's
-// origin costs (host_device.h).
-vec3 shadingPosition(uvec2 pixel, uint idx) {
-  float d = depth[idx];
-  if (frame.depthMode == kDepthReconstructed) {
-    vec4 m = motion[idx];
-    d += m.z * frame.jitterPixels.x + m.w * frame.jitterPixels.y;
-  }
-  vec2 ndc = (vec2(pixel) + 0.5) / frame.size * 2.0 - 1.0;
-  vec4 r = frame.eyeRelativeFromClipShading * vec4(ndc, d, 1.0);
-  return frame.eye.xyz + r.xyz / r.w;
-}
-
 #ifdef SB_MINIMAL
 // renderer_bench's floor for this pass (BM_ShadowPassMinimal, ShadowTracing::Minimal): the same phase-1
 // rays through the same hit groups and payload, and nothing else. No culling (a pixel facing away or

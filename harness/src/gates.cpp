@@ -113,6 +113,14 @@ std::vector<std::string> gateKeys(const Scenario& s, const GateSpec& g, const Me
   return keys;
 }
 
+// The key of a versus gate's second buffer beside one of its first buffer's keys.
+std::string versusKey(const std::string& key, const GateSpec& g) {
+  const std::string from = "/" + std::string(toString(g.buffer)) + "/", to = "/" + std::string(toString(*g.versus)) + "/";
+  std::string out = key;
+  out.replace(out.find(from), from.size(), to);
+  return out;
+}
+
 int severity(Verdict v) { return v == Verdict::Fail ? 3 : v == Verdict::Inconclusive ? 2 : v == Verdict::Pass ? 1 : 0; }
 
 }  // namespace
@@ -127,10 +135,20 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
     // A gate over every light holds for each: its result is the worst light's.
     GateResult worst;
     bool first = true;
-    for (const std::string& key : keys) {
+    auto find = [&](const std::string& key) {
       auto it = metrics.find(key);
-      MetricValue value = it == metrics.end() ? MetricValue::none("the run did not measure " + key) : it->second;
-      GateResult r = g.comparison == Comparison::Baseline ? baselineGate(g, key, value, info, passes, baseline) : absoluteGate(g, key, value);
+      return it == metrics.end() ? MetricValue::none("the run did not measure " + key) : it->second;
+    };
+    for (const std::string& key : keys) {
+      MetricValue value = find(key);
+      std::string read = key;
+      if (g.versus) {  // the difference of the two buffers' values, null with the first missing one's reason
+        const std::string other = versusKey(key, g);
+        const MetricValue b = find(other);
+        read = key + " - " + other;
+        value = !value.value ? value : !b.value ? b : MetricValue::of(*value.value - *b.value);
+      }
+      GateResult r = g.comparison == Comparison::Baseline ? baselineGate(g, read, value, info, passes, baseline) : absoluteGate(g, read, value);
       if (first || severity(r.verdict) > severity(worst.verdict)) worst = r;
       first = false;
     }
@@ -153,7 +171,10 @@ std::vector<std::string> baselineMetricKeys(const Scenario& s) {
 std::vector<std::string> gateMetricKeys(const Scenario& s, const std::vector<GateSpec>& gates) {
   std::vector<std::string> out;
   for (const GateSpec& g : gates)
-    for (std::string& k : gateKeys(s, g, findMetric(g.metric))) out.push_back(std::move(k));
+    for (std::string& k : gateKeys(s, g, findMetric(g.metric))) {
+      if (g.versus) out.push_back(versusKey(k, g));
+      out.push_back(std::move(k));
+    }
   return out;
 }
 

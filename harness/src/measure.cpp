@@ -131,7 +131,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     FlipReferenceCache& flipReference = derived[light].flip;
     RegionMaskCache& regions = derived[light].regions;
-    for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised}) {
+    for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised, BufferName::Shadowmap}) {
       const bool ppd = buffer == BufferName::Visibility && wants(o, {"flip_ppd"});
       if (!wants(o, isImageMetric, buffer) && !ppd) continue;
       const bool flip = wants(o, isFlipMetric, buffer) || ppd;

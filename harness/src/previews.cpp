@@ -74,6 +74,13 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
   for (size_t i = 0; i < diff.size(); ++i) diff[i] = std::abs((*test)[i] - (*truth)[i]);
   const std::pair<const char*, const std::vector<float>*> greys[] = {{"renderer", test}, {"reference", truth}, {"difference", &diff}};
   for (const auto& [role, values] : greys) save(role, [&](const fs::path& f) { writePngGrey(f, s.width, s.height, *values); });
+  // The shadow maps' result beside the rays', on the same scale, where the scenario renders both.
+  if (const std::vector<float>* sm = m.frames[k].buffers.find(channelName(LightChannel::Shadowmap, 0))) {
+    std::vector<float> smDiff(sm->size());
+    for (size_t i = 0; i < smDiff.size(); ++i) smDiff[i] = std::abs((*sm)[i] - (*truth)[i]);
+    save("shadowmap", [&](const fs::path& f) { writePngGrey(f, s.width, s.height, *sm); });
+    save("shadowmap_difference", [&](const fs::path& f) { writePngGrey(f, s.width, s.height, smDiff); });
+  }
 
   // The same error map the flip_* metrics pool (flip.h), on its own absolute [0, 1] scale.
   std::vector<float> flip = flipErrorMap(greyFromLinear(*truth, s.width, s.height), greyFromLinear(*test, s.width, s.height), o.measure.flip);

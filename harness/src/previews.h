@@ -24,6 +24,8 @@ std::vector<uint32_t> frameStripIndices(uint32_t frames, uint32_t count = kFrame
 //   renderer, reference, difference  visibility of light 0 in the first referenced frame, and |difference|
 //                                    (the renderer's denoised visibility where a gate reads `denoised`:
 //                                    here and in the temporal map and the strip, what is judged is shown)
+//   shadowmap, shadowmap_difference  the shadow maps' visibility of light 0 in that frame, and its |difference|
+//                                    from the reference (where renderer.shadow_maps.enabled)
 //   flip                             the LDR-FLIP error map of that frame in magma, [0, 1]
 //   temporal_std                     per-pixel standard deviation of V over the timed frames in magma,
 //                                    [0, kTemporalStdScaleMax] (with at least two timed frames)

@@ -1,6 +1,6 @@
 // The parser refuses a gate that no run of its scenario could measure (scene/src/settings_in_use.cpp),
 // and measure() decides what a run does measure: this holds the two in step. Over every metric, buffer
-// and region, on scenarios that differ in what their passes write (the denoiser on or off), in what
+// and region, on scenarios that differ in what their passes write (the denoiser or shadow maps on or off), in what
 // moves and in how many frames have a reference, each gate the parser accepts finds its key among the
 // run's metrics, and each image or temporal gate it refuses gets no value from the run.
 #include "shadowbench/harness/gates.h"
@@ -49,6 +49,7 @@ Measurements fakeRun(const Scenario& s) {
     f.buffers = ChannelImage(kSide, kSide);
     f.buffers.add("V.0") = edge(0.1f * static_cast<float>(k % 2));
     if (s.renderer.denoiser.enabled) f.buffers.add("denoised.0") = edge(0.0f);
+    if (s.renderer.shadowMaps.enabled) f.buffers.add("shadowmap.0") = edge(0.3f);
     f.buffers.add("rays.0", 1.0f);
     f.buffers.add("motion.X", 0.0f);
     f.buffers.add("motion.Y", 0.0f);
@@ -85,6 +86,7 @@ std::vector<Variant> variants() {
   return {
       {"still, denoiser on", Json{{"renderer", {{"denoiser", {{"enabled", true}}}}}}},
       {"still, denoiser off", Json::object()},
+      {"still, shadow maps on", Json{{"renderer", {{"shadow_maps", {{"enabled", true}}}}}}},
       {"camera moves", Json{{"camera", kMovingCamera}, {"renderer", {{"denoiser", {{"enabled", true}}}}}}},
       {"light moves", Json::parse(R"({"lights": [{"type": "point", "position": [0, 5, 0], "keyframes": [{"t": 0}, {"t": 1, "position": [1, 5, 0]}]}]})")},
       {"one frame", Json{{"frames", 1}}},
@@ -104,7 +106,7 @@ TEST(GateCoverage, WhatTheParserAcceptsIsMeasuredAndWhatItRefusesIsNot) {
     std::optional<Scenario> plain = parse(variantScenario(v.patch));
     ASSERT_TRUE(plain) << v.label;
     for (const MetricInfo& info : metricCatalogue()) {
-      for (const char* buffer : {"visibility", "denoised", "accumulated"}) {
+      for (const char* buffer : {"visibility", "denoised", "shadowmap", "accumulated"}) {
         for (const char* region : {"all", "penumbra"}) {
           Json gate{{"metric", info.name}, {"buffer", buffer}, {"region", region}, {"threshold", 1}};
           if (info.needsPass) gate["pass"] = "shadows";
@@ -123,9 +125,8 @@ TEST(GateCoverage, WhatTheParserAcceptsIsMeasuredAndWhatItRefusesIsNot) {
           GateSpec g;
           g.name = "refused";
           g.metric = std::string(info.name);
-          g.buffer = std::string(buffer) == "visibility" ? BufferName::Visibility
-                     : std::string(buffer) == "denoised" ? BufferName::Denoised
-                                                         : BufferName::Accumulated;
+          for (const auto& e : bufferNames())
+            if (e.name == buffer) g.buffer = e.value;
           g.region = std::string(region) == "all" ? Region::All : Region::Penumbra;
           g.threshold = 1.0;
           EXPECT_EQ(evaluate(*plain, g).verdict, Verdict::Inconclusive) << what << " is refused, but a run measures it";
@@ -135,6 +136,30 @@ TEST(GateCoverage, WhatTheParserAcceptsIsMeasuredAndWhatItRefusesIsNot) {
   }
   EXPECT_GT(accepted, 100u);
   EXPECT_GT(refused, 50u);
+}
+
+// A versus gate the parser accepts reads two buffers the run measured, and its value is their difference.
+TEST(GateCoverage, AnAcceptedVersusGateReadsBothBuffers) {
+  size_t accepted = 0;
+  for (const Variant& v : variants()) {
+    for (const char* a : {"visibility", "denoised", "shadowmap", "accumulated"}) {
+      for (const char* b : {"visibility", "denoised", "shadowmap", "accumulated"}) {
+        Json scenario = variantScenario(v.patch);
+        scenario["gates"] = Json::array({Json{{"metric", "rmse"}, {"buffer", a}, {"versus", b}, {"region", "all"}, {"threshold", 1}}});
+        std::optional<Scenario> s = parse(scenario);
+        if (!s) continue;
+        ++accepted;
+        Measurements m = fakeRun(*s);
+        MetricMap metrics = measure(*s, m);
+        GateResult r = evaluateGates(*s, s->gates, metrics, passStats(m), std::nullopt).at(0);
+        const std::string ka = std::string("rmse/") + a + "/all/light0", kb = std::string("rmse/") + b + "/all/light0";
+        ASSERT_TRUE(r.value.value) << v.label << ": " << a << " vs " << b << ": " << r.reason;
+        EXPECT_DOUBLE_EQ(*r.value.value, *metrics.at(ka).value - *metrics.at(kb).value);
+        EXPECT_EQ(r.metric, ka + " - " + kb);
+      }
+    }
+  }
+  EXPECT_GT(accepted, 10u);
 }
 
 // Nothing writes the final buffer, so a run never has it: the parser refuses it on every scenario.

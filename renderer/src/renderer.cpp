@@ -33,7 +33,7 @@ const SlotTable& frameInputs() {
 
 namespace {
 
-// blas, tlas, gbuffer, gbuffer_unjittered, shadows, and room to grow.
+// blas, tlas, gbuffer, gbuffer_unjittered, shadow_maps, shadows, denoise, and room to grow.
 constexpr uint32_t kMaxTimedPasses = 16;
 
 // RendererOptions::shadowTracing, unless SHADOWBENCH_SHADOW_TRACING names one (so a command line that
@@ -93,7 +93,7 @@ struct Renderer::Impl {
   vk::Readback readback;
 
   FrameResult render(const Scenario& s, const Scene& scene, uint32_t frame);
-  std::vector<uint32_t> uploadFrameInputs(const Scenario& s, uint32_t frame, double t);
+  std::vector<Light> uploadFrameInputs(const Scenario& s, uint32_t frame, double t);
   void runSubmission(passes::Submission submission, passes::FrameContext& frame);
   void finishFrame(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
   void readBack(const Scenario& s, const passes::FrameContext& f, FrameResult& out);
@@ -134,10 +134,12 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   FrameGeometry geometry = scene.at(t);
 
   passes::FrameContext f{s, geometry, sceneBuffers, descriptors, timer, out.counters};
+  f.frame = frame;
   f.rebuilt = sceneBuffers.update(scene, geometry);
   sceneBuffers.updateInstances(geometry);
   runSubmission(passes::Submission::AccelerationStructures, f);
-  f.lightTypes = uploadFrameInputs(s, frame, t);
+  f.lights = uploadFrameInputs(s, frame, t);
+  for (const Light& l : f.lights) f.lightTypes.push_back(lightTypeCode(l.type));
   descriptors.bindBuffer(shared::kBindFrame, uniforms);
   descriptors.bindBuffer(shared::kBindLights, lights);
   sceneBuffers.bind(descriptors);
@@ -169,10 +171,10 @@ void Renderer::Impl::runSubmission(passes::Submission submission, passes::FrameC
   device.submitAndWait(cmd);
 }
 
-// The frame's uniforms and lights, written where the shaders read them; the light types, which pick
-// each light's raygen.
-std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint32_t frame, double t) {
-  std::vector<uint32_t> lightTypes;
+// The frame's uniforms and lights, written where the shaders read them; the lights as the renderer
+// sees them (their types pick each light's raygen; the shadow maps' views follow them).
+std::vector<Light> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint32_t frame, double t) {
+  std::vector<Light> seen;
   std::vector<shared::ShadowLight> shadowLights;
   for (const LightTrack& track : s.lights) {
     Light l = track.at(t);
@@ -185,7 +187,7 @@ std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint3
     l.outerConeDeg *= s.renderer.debug.coneScale;
     l.coneDeg *= s.renderer.debug.coneScale;
     l.range *= s.renderer.debug.rangeScale;  // and debug.rangeScale its range, as a range test against the wrong distance
-    lightTypes.push_back(lightTypeCode(l.type));
+    seen.push_back(l);
     shadowLights.push_back(toShadowLight(l));
   }
   shared::FrameUniforms u = frameUniforms(s, frame);
@@ -194,7 +196,7 @@ std::vector<uint32_t> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint3
   vk::ensureSize(lights, device, std::max<size_t>(1, shadowLights.size()) * sizeof(shared::ShadowLight),
                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::Memory::Upload);
   lights.write(shadowLights.data(), shadowLights.size() * sizeof(shared::ShadowLight));
-  return lightTypes;
+  return seen;
 }
 
 // After the frame's fence: timings, counters and the buffers read back. The CPU-side debug defects
@@ -224,6 +226,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
     const vk::Buffer *position, *counters, *visibility, *hitT, *rays;
   } const shadow{produced("position"), produced("counters"), produced("visibility"), produced("hitT"), produced("rays")};
   const vk::Buffer* denoisedBuffer = produced("denoised");  // only where the denoise pass ran, which needs a trace
+  const vk::Buffer* shadowMapBuffer = produced("shadowmap");  // only where the shadow_maps pass ran
   std::vector<const vk::Buffer*> fetched = {depthBuffer, normalBuffer, motionBuffer};
   if (traced) {
     for (const vk::Buffer* b : {shadow.position, shadow.counters, shadow.visibility, shadow.hitT, shadow.rays}) {
@@ -232,6 +235,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
     }
     if (denoisedBuffer) fetched.push_back(denoisedBuffer);
   }
+  if (shadowMapBuffer) fetched.push_back(shadowMapBuffer);
   readback.fetch(device, fetched);
   const float* depth = readback.view<float>(*depthBuffer);
   const glm::vec4* normal = readback.view<glm::vec4>(*normalBuffer);
@@ -279,6 +283,10 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
       lb.denoised.assign(d, d + n);
     } else if (s.renderer.denoiser.enabled) {
       lb.denoised = lb.visibility;  // nothing traced, nothing to filter
+    }
+    if (shadowMapBuffer) {
+      const float* m = readback.view<float>(*shadowMapBuffer) + i * n;
+      lb.shadowmap.assign(m, m + n);
     }
     out.lights.push_back(std::move(lb));
     out.counters.raysTraced += c.raysTraced;

@@ -14,6 +14,8 @@ add_executable(renderer_tests
   test_staging.cpp
   test_denoise.cpp
   test_settings.cpp
+  test_shadow_map_views.cpp
+  test_shadow_maps.cpp
 )
 target_link_libraries(renderer_tests PRIVATE shadowbench::renderer GTest::gtest_main)
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src ${SHADOWBENCH_SOURCE_DIR}/shaders)

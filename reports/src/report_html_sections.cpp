@@ -121,6 +121,35 @@ std::string imagesBlock(const ScenarioResult& r) {
   return s;
 }
 
+// The talk's comparison where a scenario renders both techniques: the shadow maps' image beside the
+// rays', and each technique's error per region (light 0) side by side.
+std::string shadowMapBlock(const ScenarioResult& r) {
+  const std::string* map = imageOf(r, "shadowmap");
+  if (!map) return "";
+  std::string s = "<h3>Shadow maps beside ray tracing (light 0)</h3>\n<div class=\"gallery\">\n";
+  s += figure(*map, "Shadow maps (cascades, perspective or cube; PCSS)");
+  if (const std::string* d = imageOf(r, "shadowmap_difference")) s += figure(*d, "|shadow maps − reference|, grey, 0 black to 1 white");
+  s += "</div>\n";
+  // Per-frame rays are noisy at one ray a pixel; their mean over a still view's frames (accumulated)
+  // is the rays' own error without the noise, where the scenario has it.
+  std::vector<std::pair<std::string, std::string>> columns = {{"visibility", "ray traced, per frame"}};
+  if (r.metrics.count("rmse/accumulated/all/light0")) columns.push_back({"accumulated", "ray traced, mean of the frames"});
+  columns.push_back({"shadowmap", "shadow maps"});
+  std::string head = "<tr><th>region</th>";
+  for (const auto& [buffer, label] : columns) head += "<th>RMSE: " + esc(label) + "</th>";
+  s += "<table class=\"compare\"><thead>" + head + "</tr></thead><tbody>\n";
+  for (const char* region : {"all", "lit", "umbra", "penumbra", "depth_edge"}) {
+    s += "<tr><td>" + std::string(region) + "</td>";
+    for (const auto& [buffer, label] : columns) {
+      auto it = r.metrics.find("rmse/" + buffer + "/" + region + "/light0");
+      s += "<td class=\"num\">" + (it == r.metrics.end() ? std::string("—") : value(it->second)) + "</td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</tbody></table>\n<p class=\"note\">Pass costs on lavapipe are a software raster against a software BVH: they say "
+             "nothing about either technique's cost on a GPU.</p>\n";
+}
+
 std::string frameStrip(const ScenarioResult& r) {
   std::vector<std::pair<int, std::string>> frames;
   for (const auto& [role, path] : r.images)
@@ -185,7 +214,7 @@ std::string scenarioSection(const ScenarioResult& r, const HtmlOptions& o) {
   if (r.status != Status::Error)
     s += "<div class=\"cmd\"><span class=\"note\">bless</span><code>" + esc(blessCommand(r, o)) + "</code><button class=\"copy\" type=\"button\">copy</button></div>\n";
   if (r.status == Status::Error) return s + "<h3>Error</h3>\n<div class=\"error-box\">" + esc(r.error) + "</div>\n</section>\n";
-  s += "<h3>Gates</h3>\n" + gatesTable(r) + baselineNote(r) + controlsTable(r) + imagesBlock(r) + frameStrip(r) + costs(r);
+  s += "<h3>Gates</h3>\n" + gatesTable(r) + baselineNote(r) + controlsTable(r) + imagesBlock(r) + shadowMapBlock(r) + frameStrip(r) + costs(r);
   if (!r.curves.empty()) {
     s += "<h3>Curves</h3>\n<div class=\"gallery\">\n";
     for (const Curve& c : r.curves) s += svg::lineChart(c) + "\n";

@@ -75,6 +75,21 @@ TEST(ReportHtml, ImagesFlipControlAndHeatMapLegend) {
   EXPECT_NE(h.find("#fcfdbf 100%"), std::string::npos);  // and its last
 }
 
+TEST(ReportHtml, ShadowMapsSideBySideWithTheRaysPerRegion) {
+  std::vector<ScenarioResult> results = sampleResults();
+  EXPECT_EQ(html(results).find("Shadow maps beside ray tracing"), std::string::npos);  // none renders them
+  ScenarioResult& r = results[0];
+  r.images["shadowmap"] = "smoke/jitter-flicker/shadowmap.png";
+  r.images["shadowmap_difference"] = "smoke/jitter-flicker/shadowmap_difference.png";
+  r.metrics["rmse/shadowmap/penumbra/light0"] = MetricValue::of(0.0731);
+  r.metrics["rmse/visibility/penumbra/light0"] = MetricValue::of(0.31);
+  std::string h = html(results);
+  EXPECT_NE(h.find("Shadow maps beside ray tracing (light 0)"), std::string::npos);
+  EXPECT_NE(h.find("src=\"smoke/jitter-flicker/shadowmap_difference.png\""), std::string::npos);
+  EXPECT_NE(h.find("<tr><td>penumbra</td><td class=\"num\">0.31</td><td class=\"num\">0.0731</td></tr>"), std::string::npos);
+  EXPECT_NE(h.find("<th>RMSE: shadow maps</th>"), std::string::npos);
+}
+
 TEST(ReportHtml, CurvesRenderAsLineChartsOnlyWhereAScenarioHasThem) {
   std::string h = html();
   EXPECT_EQ(count(h, "<svg class=\"curve\""), 1u);

@@ -124,8 +124,11 @@ Json rendererJson(const RendererSettings& r) {
                         {"visibility_threshold", r.adaptive.visibilityThreshold}, {"hit_t_threshold", r.adaptive.hitTThreshold}}},
       {"denoiser", Json{{"enabled", r.denoiser.enabled}, {"radius", r.denoiser.radius}, {"edge_stopping", r.denoiser.edgeStopping},
                         {"depth_sigma", r.denoiser.depthSigma}, {"normal_sigma", r.denoiser.normalSigma}}},
-      {"shadow_maps", Json{{"cascades", r.shadowMaps.cascades}, {"ray_traced_distance", r.shadowMaps.rayTracedDistance},
-                           {"resolution", r.shadowMaps.resolution}}},
+      {"shadow_maps", Json{{"enabled", r.shadowMaps.enabled}, {"cascades", r.shadowMaps.cascades},
+                           {"resolution", r.shadowMaps.resolution}, {"split_lambda", r.shadowMaps.splitLambda},
+                           {"max_distance", r.shadowMaps.maxDistance}, {"stabilize", r.shadowMaps.stabilize},
+                           {"depth_bias", r.shadowMaps.depthBias}, {"slope_bias", r.shadowMaps.slopeBias},
+                           {"ray_traced_distance", r.shadowMaps.rayTracedDistance}}},
       {"debug", Json{{"alpha_test", r.debug.alphaTest}, {"translucent_layer_weight", r.debug.translucentLayerWeight},
                      {"adaptive_phase2_never", r.debug.adaptivePhase2Never}, {"light_size_scale", r.debug.lightSizeScale},
                      {"cone_scale", r.debug.coneScale}, {"range_scale", r.debug.rangeScale},
@@ -176,6 +179,7 @@ nlohmann::ordered_json toJson(const Scenario& s) {
     Json gj{{"name", g.name}, {"metric", g.metric}};
     if (!g.pass.empty()) gj["pass"] = g.pass;
     gj["buffer"] = std::string(toString(g.buffer));
+    if (g.versus) gj["versus"] = std::string(toString(*g.versus));
     gj["region"] = std::string(toString(g.region));
     gj["light"] = g.light;
     gj["comparison"] = std::string(toString(g.comparison));

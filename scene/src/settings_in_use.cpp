@@ -29,17 +29,21 @@ struct Refuse {
   }
 };
 
-void refuseShadowMaps(Reader& r, const Node& m, const ShadowMapSettings& s) {
+// The hybrid is not there yet, wherever it is written; the rest matter only with the pass on.
+void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& m, const ShadowMapSettings& s) {
   const ShadowMapSettings def;
-  if (s.cascades != 0) {
-    r.error(m.child("cascades"), "shadow maps are not implemented yet (a later issue adds them): every shadow is ray traced, so "
-                                 "cascades must be 0");
-    return;
-  }
-  // With no cascade there is nothing for these to set; they stay in the format for that issue.
-  const std::string why = "has no effect: shadow maps are not implemented yet, and with cascades 0 every shadow is ray traced";
-  if (s.rayTracedDistance != def.rayTracedDistance) r.error(m.child("ray_traced_distance"), why);
-  if (s.resolution != def.resolution) r.error(m.child("resolution"), why);
+  if (s.rayTracedDistance != def.rayTracedDistance)
+    r.error(m.child("ray_traced_distance"), "the hybrid (ray traced up to a distance, shadow mapped beyond) is not implemented yet: "
+                                            "shadow maps are rendered beside the ray-traced shadows, into the shadowmap buffer, so it must be 0");
+  if (s.enabled) return;
+  const std::string why = "has no effect with shadow maps off (" + switchState(m, "enabled", "renderer.shadow_maps.enabled", false) + ")";
+  if (s.cascades != def.cascades) refuse(m.child("cascades"), why);
+  if (s.resolution != def.resolution) refuse(m.child("resolution"), why);
+  if (s.splitLambda != def.splitLambda) refuse(m.child("split_lambda"), why);
+  if (s.maxDistance != def.maxDistance) refuse(m.child("max_distance"), why);
+  if (s.stabilize != def.stabilize) refuse(m.child("stabilize"), why);
+  if (s.depthBias != def.depthBias) refuse(m.child("depth_bias"), why);
+  if (s.slopeBias != def.slopeBias) refuse(m.child("slope_bias"), why);
 }
 
 void refuseAdaptive(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
@@ -123,6 +127,9 @@ std::optional<std::string> untimedBy(const Node& renderer, const RendererSetting
   if (std::string_view why = untimedReason(*p); !why.empty()) return std::string(why);
   if (*p == Pass::GbufferUnjittered && rs.depthMode != DepthMode::Unjittered)
     return std::string("the non-jittered G-buffer pass runs only with renderer.depth_mode \"unjittered\"");
+  if (*p == Pass::ShadowMaps && !rs.shadowMaps.enabled)
+    return "the shadow_maps pass runs only with shadow maps, and " +
+           switchState(renderer.child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
   if (*p == Pass::Denoise && !rs.denoiser.enabled)
     return "the denoise pass runs only with the denoiser, and " +
            switchState(renderer.child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
@@ -144,9 +151,8 @@ void refuseDelays(const Refuse& refuse, const Node& n, const RendererSettings& r
 }  // namespace
 
 void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettings& rs, const std::string& top) {
-  // Not implemented, wherever it is written: no scenario could use it.
-  refuseShadowMaps(r, n.child("shadow_maps"), rs.shadowMaps);
   const Refuse refuse{r, top};
+  refuseShadowMaps(r, refuse, n.child("shadow_maps"), rs.shadowMaps);
   refuseAdaptive(refuse, n, rs);
   refuseDenoiser(refuse, n, rs.denoiser);
   refuseDelays(refuse, n, rs);
@@ -169,6 +175,16 @@ void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const Ren
   if (jitter == JitterSequence::None && rs.depthMode == DepthMode::Unjittered && rs.debug.delayMs.count("gbuffer_unjittered"))
     r.error(debug.child("delay_ms").child("gbuffer_unjittered"),
             std::string("a delay on pass \"gbuffer_unjittered\" would time a pass no frame has: ") + kUnjitteredNeedsJitter);
+  // The cascades' settings shape directional lights' maps only.
+  const ShadowMapSettings def;
+  if (rs.shadowMaps.enabled && !any([](LightType t) { return t == LightType::Directional; })) {
+    const Node m = renderer.child("shadow_maps");
+    const std::string why = "has no effect: only a directional light's shadow map has cascades, and no light of this scenario is directional";
+    if (rs.shadowMaps.cascades != def.cascades) r.error(m.child("cascades"), why);
+    if (rs.shadowMaps.splitLambda != def.splitLambda) r.error(m.child("split_lambda"), why);
+    if (rs.shadowMaps.maxDistance != def.maxDistance) r.error(m.child("max_distance"), why);
+    if (rs.shadowMaps.stabilize != def.stabilize) r.error(m.child("stabilize"), why);
+  }
   if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
     r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
 }
@@ -176,6 +192,10 @@ void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const Ren
 std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, BufferName b) {
   switch (b) {
     case BufferName::Visibility: return std::nullopt;
+    case BufferName::Shadowmap:
+      if (sc.renderer.shadowMaps.enabled) return std::nullopt;
+      return "only the shadow_maps pass writes the shadowmap buffer, and " +
+             switchState(s.child("renderer").child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
     case BufferName::Final: return "no pass writes the final buffer yet (the image after TAA, which shadowbench does not have)";
     case BufferName::Denoised:
       if (sc.renderer.denoiser.enabled) return std::nullopt;

@@ -177,12 +177,16 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     rs.denoiser.normalSigma = static_cast<float>(r.number(d, "normal_sigma", rs.denoiser.normalSigma, 1e-6, 1e3));
   }
   if (Node m = n.child("shadow_maps"); !m.missing() && r.object(m, suiteKeys("renderer.shadow_maps"))) {
-    rs.shadowMaps.cascades = r.integer(m, "cascades", rs.shadowMaps.cascades, 0, 4);
-    rs.shadowMaps.rayTracedDistance = static_cast<float>(r.number(m, "ray_traced_distance", rs.shadowMaps.rayTracedDistance, 0.0, 1e6));
-    rs.shadowMaps.resolution = r.integer(m, "resolution", rs.shadowMaps.resolution, 128, 8192);
-    if (rs.shadowMaps.cascades > 0 && rs.shadowMaps.rayTracedDistance <= 0.0f) {
-      r.error(childPath(m.path(), "ray_traced_distance"), "with shadow-map cascades, give the distance up to which shadows are ray traced");
-    }
+    ShadowMapSettings& sm = rs.shadowMaps;
+    sm.enabled = r.boolean(m, "enabled", sm.enabled);
+    sm.cascades = r.integer(m, "cascades", sm.cascades, 1, 4);
+    sm.resolution = r.integer(m, "resolution", sm.resolution, 64, 4096);
+    sm.splitLambda = static_cast<float>(r.number(m, "split_lambda", sm.splitLambda, 0.0, 1.0));
+    sm.maxDistance = static_cast<float>(r.number(m, "max_distance", sm.maxDistance, 0.0, 1e6));
+    sm.stabilize = r.boolean(m, "stabilize", sm.stabilize);
+    sm.depthBias = static_cast<float>(r.number(m, "depth_bias", sm.depthBias, 0.0, 100.0));
+    sm.slopeBias = static_cast<float>(r.number(m, "slope_bias", sm.slopeBias, 0.0, 100.0));
+    sm.rayTracedDistance = static_cast<float>(r.number(m, "ray_traced_distance", sm.rayTracedDistance, 0.0, 1e6));
   }
   if (Node d = n.child("debug"); !d.missing() && r.object(d, suiteKeys("renderer.debug"))) {
     rs.debug.alphaTest = r.boolean(d, "alpha_test", rs.debug.alphaTest);
@@ -251,6 +255,21 @@ SeedSettings parseSeeds(ParseContext& c, const Node& n) {
   return s;
 }
 
+// A gate's `versus`: a second buffer the same image metric is taken on, the gate judging the difference.
+void parseVersus(ParseContext& c, const Node& s, const Node& g, const Scenario& sc, const MetricInfo* info, bool measured, GateSpec& gate) {
+  Node v = g.child("versus");
+  if (v.missing()) return;
+  gate.versus = c.r.enumeration(g, "versus", BufferName::Visibility, kGateBuffers);
+  if (info && info->kind != MetricKind::Image)
+    c.r.error(v, "versus takes an image metric on two buffers, and " + gate.metric + " is not an image metric");
+  else if (gate.comparison == Comparison::Baseline)
+    c.r.error(v, "versus compares two buffers of the same run: a baseline gate compares with another run, and cannot take both");
+  else if (*gate.versus == gate.buffer)
+    c.r.error(v, "versus names the gate's own buffer, \"" + std::string(nameOf(kBuffers, gate.buffer)) + "\": give the other one");
+  else if (auto why = measured ? unwrittenBuffer(s, sc, *gate.versus) : std::nullopt)
+    c.r.error(v, *why);
+}
+
 // `measured`: refuse a gate no run of the scenario measures. A control's patched scenario is parsed
 // without it: its gates are the scenario's, checked there, and the patch in checkControlGates.
 std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
@@ -292,8 +311,10 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, 
     if (auto u = info && measured ? unmeasured(s, sc, *info, gate.buffer, gate.region, gate.light) : std::nullopt) {
       c.r.error(g.has(u->field) ? g.child(u->field) : g.child("metric"), u->why);
     }
-    std::string def = gate.metric + (gate.pass.empty() ? "" : "/" + gate.pass) + "/" +
-                      std::string(nameOf(kBuffers, gate.buffer)) + "/" + std::string(nameOf(kRegions, gate.region));
+    parseVersus(c, s, g, sc, info, measured, gate);
+    std::string def = gate.metric + (gate.pass.empty() ? "" : "/" + gate.pass) + "/" + std::string(nameOf(kBuffers, gate.buffer)) +
+                      (gate.versus ? "-vs-" + std::string(nameOf(kBuffers, *gate.versus)) : "") + "/" +
+                      std::string(nameOf(kRegions, gate.region));
     gate.name = c.r.string(g, "name", def);
     if (!names.insert(gate.name).second) c.r.error(g.has("name") ? g.child("name").path() : g.path(), "gate name \"" + gate.name + "\" is used twice; give each gate a name");
     out.push_back(std::move(gate));
@@ -320,7 +341,7 @@ void checkCurveKey(ParseContext& c, const Node& s, const Node& axis, const std::
   if (parts.size() < 2 || (info->kind != MetricKind::Image && info->kind != MetricKind::Temporal)) return;
   std::optional<BufferName> buffer = valueOf(kBuffers, parts[1]);
   if (!buffer) {
-    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised or accumulated), got \"" + parts[1] + "\"");
+    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised, shadowmap or accumulated), got \"" + parts[1] + "\"");
     return;
   }
   Region region = parts.size() > 2 ? valueOf(kRegions, parts[2]).value_or(Region::All) : Region::All;

@@ -36,6 +36,14 @@ const Shown kShown[] = {
     {"renderer.denoiser.edge_stopping", "renderer/tests/test_settings.cpp", "Settings, DenoiserEdgeStoppingChangesTheFilteredShadow"},
     {"renderer.denoiser.depth_sigma", "renderer/tests/test_settings.cpp", "Settings, DenoiserDepthSigmaChangesTheFilteredShadow"},
     {"renderer.denoiser.normal_sigma", "renderer/tests/test_settings.cpp", "Settings, DenoiserNormalSigmaChangesTheFilteredShadow"},
+    {"renderer.shadow_maps.enabled", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, SoftSunPenumbraFollowsTheClosedForm"},
+    {"renderer.shadow_maps.cascades", "renderer/tests/test_shadow_map_views.cpp", "ShadowMapViews, MoreCascadesGiveTheNearestFinerTexels"},
+    {"renderer.shadow_maps.resolution", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, ResolutionAndSplitsSetTheEdgesTexel"},
+    {"renderer.shadow_maps.split_lambda", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, ResolutionAndSplitsSetTheEdgesTexel"},
+    {"renderer.shadow_maps.max_distance", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, NothingIsShadowedBeyondTheMaxDistance"},
+    {"renderer.shadow_maps.stabilize", "renderer/tests/test_shadow_map_views.cpp", "ShadowMapViews, StabilisedCascadesMoveByWholeTexelsAndKeepTheirSize"},
+    {"renderer.shadow_maps.depth_bias", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, DefaultBiasesShowNoAcneFarFromTheOriginAndNoBiasDoes"},
+    {"renderer.shadow_maps.slope_bias", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, DefaultBiasesShowNoAcneFarFromTheOriginAndNoBiasDoes"},
     {"renderer.debug.alpha_test", "renderer/tests/test_shadows.cpp", "Shadows, AlphaTestOnAndOffDifferOnFenceAndFoliage"},
     {"renderer.debug.translucent_layer_weight", "renderer/tests/test_settings.cpp", "Settings, TranslucentLayerWeightIsTheLightEachPaneTakes"},
     {"renderer.debug.adaptive_phase2_never", "renderer/tests/test_adaptive.cpp", "Adaptive, Phase2NeverGivesOneRayEverywhere"},
@@ -56,9 +64,7 @@ struct Refused {
 };
 
 const Refused kRefused[] = {
-    {"renderer.shadow_maps.cascades", "shadow_map_cascades"},
-    {"renderer.shadow_maps.ray_traced_distance", "shadow_map_distance_unused"},
-    {"renderer.shadow_maps.resolution", "shadow_map_resolution_unused"},
+    {"renderer.shadow_maps.ray_traced_distance", "shadow_map_hybrid"},
 };
 
 struct Exempt {

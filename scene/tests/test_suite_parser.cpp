@@ -166,14 +166,29 @@ const Case kCases[] = {
     {"zero_tile", R"({"renderer": {"tile_size": 0}})", true, "scenarios[0].renderer.tile_size", "expected an integer in [1, 256], got 0"},
     {"adaptive_bool", R"({"renderer": {"adaptive": {"enabled": "yes"}}})", true, "scenarios[0].renderer.adaptive.enabled",
      "expected true or false, got \"yes\""},
-    {"cascades_without_distance", R"({"renderer": {"shadow_maps": {"cascades": 2}}})", true,
-     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "give the distance"},
-    {"shadow_map_cascades", R"({"renderer": {"shadow_maps": {"cascades": 2, "ray_traced_distance": 40}}})", true,
-     "scenarios[0].renderer.shadow_maps.cascades", "shadow maps are not implemented yet"},
-    {"shadow_map_distance_unused", R"({"renderer": {"shadow_maps": {"ray_traced_distance": 40}}})", true,
-     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "has no effect: shadow maps are not implemented yet"},
-    {"shadow_map_resolution_unused", R"({"renderer": {"shadow_maps": {"resolution": 512}}})", true,
-     "scenarios[0].renderer.shadow_maps.resolution", "has no effect: shadow maps are not implemented yet"},
+    {"shadow_map_hybrid", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": 40}}})", true,
+     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "the hybrid (ray traced up to a distance, shadow mapped beyond) is not implemented yet"},
+    {"shadow_map_cascades_while_off", R"({"renderer": {"shadow_maps": {"cascades": 2}}})", true, "scenarios[0].renderer.shadow_maps.cascades",
+     "has no effect with shadow maps off (renderer.shadow_maps.enabled is false by default)"},
+    {"shadow_map_resolution_while_off", R"({"renderer": {"shadow_maps": {"enabled": false, "resolution": 512}}})", true,
+     "scenarios[0].renderer.shadow_maps.resolution", "renderer.shadow_maps.enabled is false at scenarios[0].renderer.shadow_maps.enabled"},
+    {"shadow_map_bias_while_off", R"({"renderer": {"shadow_maps": {"depth_bias": 2}}})", true, "scenarios[0].renderer.shadow_maps.depth_bias",
+     "has no effect with shadow maps off"},
+    {"shadow_map_cascades_without_a_sun",
+     R"({"lights": [{"type": "point", "position": [0, 4, 0], "radius": 0.2, "range": 10}], "renderer": {"shadow_maps": {"enabled": true, "split_lambda": 0.5}}})",
+     true, "scenarios[0].renderer.shadow_maps.split_lambda", "only a directional light's shadow map has cascades"},
+    {"shadow_map_resolution_range", R"({"renderer": {"shadow_maps": {"enabled": true, "resolution": 8192}}})", true,
+     "scenarios[0].renderer.shadow_maps.resolution", "expected an integer in [64, 4096], got 8192"},
+    {"versus_on_a_cost", R"({"gates": [{"metric": "frame_ms", "versus": "denoised", "threshold": 1}]})", true, "scenarios[0].gates[0].versus",
+     "versus takes an image metric on two buffers, and frame_ms is not an image metric"},
+    {"versus_its_own_buffer", R"({"gates": [{"metric": "rmse", "versus": "visibility", "threshold": 1}]})", true, "scenarios[0].gates[0].versus",
+     "versus names the gate's own buffer, \"visibility\": give the other one"},
+    {"versus_with_baseline", R"({"gates": [{"metric": "rmse", "versus": "accumulated", "comparison": "baseline", "threshold": 0.1}]})", true,
+     "scenarios[0].gates[0].versus", "a baseline gate compares with another run"},
+    {"versus_unwritten", R"({"gates": [{"metric": "rmse", "versus": "shadowmap", "threshold": 1}]})", true, "scenarios[0].gates[0].versus",
+     "only the shadow_maps pass writes the shadowmap buffer"},
+    {"gate_shadowmap_without_shadow_maps", R"({"gates": [{"metric": "rmse", "buffer": "shadowmap", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].buffer", "only the shadow_maps pass writes the shadowmap buffer, and renderer.shadow_maps.enabled is false by default"},
     {"adaptive_threshold_while_off", R"({"renderer": {"adaptive": {"hit_t_threshold": 0.25}}})", true,
      "scenarios[0].renderer.adaptive.hit_t_threshold", "has no effect with adaptive sampling off (renderer.adaptive.enabled is false by default)"},
     {"adaptive_include_center_while_off", R"({"renderer": {"adaptive": {"enabled": false, "include_center": true}}})", true,
@@ -236,7 +251,7 @@ const Case kCases[] = {
     {"gate_on_final", R"({"gates": [{"metric": "rmse", "buffer": "final", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
      "no pass writes the final buffer yet"},
     {"gate_unknown_buffer", R"({"gates": [{"metric": "rmse", "buffer": "colour", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
-     "expected one of \"visibility\", \"denoised\", \"accumulated\", got \"colour\""},
+     "expected one of \"visibility\", \"denoised\", \"shadowmap\", \"accumulated\", got \"colour\""},
     {"gate_denoised_without_denoiser", R"({"gates": [{"metric": "rmse", "buffer": "denoised", "threshold": 1}]})", true,
      "scenarios[0].gates[0].buffer", "only the denoiser writes the denoised buffer, and renderer.denoiser.enabled is false by default"},
     {"gate_accumulated_moving", R"({"gates": [{"metric": "rmse", "buffer": "accumulated", "threshold": 1}],
@@ -284,7 +299,7 @@ const Case kCases[] = {
     {"curve_on_denoised_without_denoiser", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/denoised/all/light0"}]})",
      true, "scenarios[0].curves[0].y", "only the denoiser writes the denoised buffer"},
     {"curve_unknown_buffer", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/vis/all/light0"}]})",
-     true, "scenarios[0].curves[0].y", "expected a buffer after the metric (visibility, denoised or accumulated), got \"vis\""},
+     true, "scenarios[0].curves[0].y", "expected a buffer after the metric (visibility, denoised, shadowmap or accumulated), got \"vis\""},
     {"gate_missing_threshold", R"({"gates": [{"metric": "rmse"}]})", true, "scenarios[0].gates[0].threshold", "missing required number"},
     {"gate_bad_comparison", R"({"gates": [{"metric": "rmse", "comparison": "==", "threshold": 1}]})", true, "scenarios[0].gates[0].comparison",
      "got \"==\""},
@@ -333,15 +348,16 @@ TEST(SuiteParser, BaseScenarioIsValid) {
 
 // The refusals of settings nothing reads, word for word: they say what is unused and why.
 TEST(SuiteParser, UnusedSettingsAreRefusedWithTheirReason) {
-  Diagnostics d = parsePatched(R"({"renderer": {"denoiser": {"radius": 8}, "shadow_maps": {"cascades": 1}},
+  Diagnostics d = parsePatched(R"({"renderer": {"denoiser": {"radius": 8}, "shadow_maps": {"cascades": 1, "ray_traced_distance": 40}},
                                    "gates": [{"name": "d", "metric": "rmse", "buffer": "denoised", "threshold": 1}]})");
   std::vector<std::string> got;
   for (const Diagnostic& i : d.items()) got.push_back(i.str());
   EXPECT_EQ(got, (std::vector<std::string>{
-                     "case.json: scenarios[0].renderer.shadow_maps.ray_traced_distance: with shadow-map cascades, give the distance up "
-                     "to which shadows are ray traced",
-                     "case.json: scenarios[0].renderer.shadow_maps.cascades: shadow maps are not implemented yet (a later issue adds "
-                     "them): every shadow is ray traced, so cascades must be 0",
+                     "case.json: scenarios[0].renderer.shadow_maps.ray_traced_distance: the hybrid (ray traced up to a distance, shadow "
+                     "mapped beyond) is not implemented yet: shadow maps are rendered beside the ray-traced shadows, into the shadowmap "
+                     "buffer, so it must be 0",
+                     "case.json: scenarios[0].renderer.shadow_maps.cascades: has no effect with shadow maps off "
+                     "(renderer.shadow_maps.enabled is false by default)",
                      "case.json: scenarios[0].renderer.denoiser.radius: has no effect with the denoiser off (renderer.denoiser.enabled is "
                      "false by default)",
                      "case.json: scenarios[0].gates[0].buffer: only the denoiser writes the denoised buffer, and renderer.denoiser.enabled "
@@ -368,7 +384,9 @@ TEST(SuiteParser, InheritedSettingsOfAFeatureThatIsOffAreAccepted) {
 TEST(SuiteParser, DefaultValuesOfUnusedSettingsAreAccepted) {
   Diagnostics d = parsePatched(R"({"renderer": {"rays_per_pixel": 1, "adaptive": {"enabled": true},
                                    "denoiser": {"radius": 4, "edge_stopping": true, "depth_sigma": 0.02, "normal_sigma": 0.1},
-                                   "shadow_maps": {"cascades": 0, "ray_traced_distance": 0, "resolution": 1024}}})");
+                                   "shadow_maps": {"enabled": false, "cascades": 3, "resolution": 1024, "split_lambda": 0.75,
+                                                   "max_distance": 0, "stabilize": true, "depth_bias": 1, "slope_bias": 1,
+                                                   "ray_traced_distance": 0}}})");
   EXPECT_TRUE(d.empty()) << d.str();
 }
 

@@ -39,7 +39,11 @@ SB_CONST uint kBindTexels = 17;     // uint[]: RGBA8 texels, row 0 at the top
 SB_CONST uint kBindInstances = 18;  // GpuInstance[] (raster)
 SB_CONST uint kBindDenoiseScratch = 19;  // vec2 per pixel per light: the denoiser's pass along x, its radius
 SB_CONST uint kBindDenoised = 20;   // float per pixel per light: denoised visibility
-SB_CONST uint kBindingCount = 21;
+SB_CONST uint kBindShadowMapLights = 21;  // ShadowMapLight per light: its views, cascades and filter
+SB_CONST uint kBindShadowMapViews = 22;   // ShadowMapView[]: every light's views, light by light
+SB_CONST uint kBindShadowAtlas = 23;      // float[]: each view's depth map, resolution^2 each, view by view
+SB_CONST uint kBindShadowMap = 24;        // float per pixel per light: shadow-mapped visibility
+SB_CONST uint kBindingCount = 25;
 
 // Counters per light, in this order (skip reasons as sampling.h's skipReason numbers them).
 SB_CONST uint kCounterRaysTraced = 0u;
@@ -62,6 +66,11 @@ SB_CONST uint kHitGroupTranslucent = 2u;
 SB_CONST uint kMaterialOpaque = 0u;
 SB_CONST uint kMaterialAlphaTested = 1u;
 SB_CONST uint kMaterialTranslucent = 2u;
+
+// How a light's shadow map is laid out (ShadowMapLight::kind).
+SB_CONST uint kShadowMapCascades = 0u;    // directional: orthographic cascades split along the view depth
+SB_CONST uint kShadowMapPerspective = 1u; // spot, rect: one perspective map along the light's axis
+SB_CONST uint kShadowMapCube = 2u;        // point: six 90-degree perspective faces, +x -x +y -y +z -z
 
 // Which camera a raster pass draws with (PushConstants::camera).
 SB_CONST uint kCameraJittered = 0u;
@@ -102,6 +111,31 @@ struct FrameUniforms {
   float denoiseNormalSigma;
   float retrace;                // debug.retrace: extra traces of each phase-1 ray, on average
   uint pad1, pad2;              // to a multiple of 16 bytes, as std430 rounds the struct
+};
+
+// One shadow-map view: the camera a depth map is drawn with and read back through. Depth is stored as
+// the depth-buffer value; `depthScale` and `depthOffset` turn it into metres along the view's axis
+// (orthographic: z * depthScale + depthOffset; perspective: the usual reciprocal, near and far below).
+struct ShadowMapView {
+  mat4 clipFromEyeRelative;  // light clip from world - eye, as the cameras are (see above)
+  float depthScale;          // orthographic: metres per unit of depth; perspective: the near plane
+  float depthOffset;         // orthographic: metres at depth 0; perspective: the far plane
+  float texelWorld;          // orthographic: a texel's width in metres; perspective: per metre of depth
+  float tanHalfFov;          // perspective: tan(fov / 2); 0 orthographic
+};
+
+// A light's shadow map: which views hold it and how it is filtered (docs/shadow-maps.md).
+struct ShadowMapLight {
+  vec4 cascadeFar;     // cascades: each cascade's far end, metres of view depth along `forward`
+  vec4 forward;        // xyz: the camera's unit view direction (cascade selection)
+  uint firstView;      // into ShadowMapView[] and the atlas
+  uint viewCount;
+  uint kind;           // kShadowMap*
+  uint resolution;     // texels along each side of each view
+  float lightSize;     // cascades: tan(angular diameter / 2); others: the emitter's radius, metres
+  float depthBias;     // texels
+  float slopeBias;     // texels per unit of tan(angle between normal and light)
+  float maxDistance;   // cascades: beyond this view depth nothing is shadowed (V 1)
 };
 
 struct PushConstants {
@@ -165,6 +199,8 @@ struct ShadowPayload {
 
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 16 + 24 * 4, "FrameUniforms must match std430");
+static_assert(sizeof(ShadowMapView) == 80, "ShadowMapView must match std430");
+static_assert(sizeof(ShadowMapLight) == 64, "ShadowMapLight must match std430");
 static_assert(sizeof(PushConstants) == 16, "PushConstants must match std430");
 static_assert(sizeof(GpuInstance) == 144, "GpuInstance must match std430");
 static_assert(sizeof(GpuMesh) == 16, "GpuMesh must match std430");

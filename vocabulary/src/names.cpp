@@ -18,6 +18,7 @@ std::string_view nameIn(const std::vector<EnumName<E>>& table, E v) {
 const std::vector<EnumName<BufferName>>& bufferNames() {
   static const std::vector<EnumName<BufferName>> k = {{"visibility", BufferName::Visibility},
                                                       {"denoised", BufferName::Denoised},
+                                                      {"shadowmap", BufferName::Shadowmap},
                                                       {"final", BufferName::Final},
                                                       {"accumulated", BufferName::Accumulated}};
   return k;
@@ -35,7 +36,7 @@ const std::vector<EnumName<Region>>& regionNames() {
 std::string_view toString(Region v) { return nameIn(regionNames(), v); }
 
 std::string channelName(LightChannel c, size_t light) {
-  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised", "culled"};
+  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised", "culled", "shadowmap"};
   return std::string(kPrefix[static_cast<size_t>(c)]) + "." + std::to_string(light);
 }
 
@@ -49,6 +50,7 @@ std::optional<LightChannel> bufferChannel(BufferName b) {
   switch (b) {
     case BufferName::Visibility: return LightChannel::Visibility;
     case BufferName::Denoised: return LightChannel::Denoised;
+    case BufferName::Shadowmap: return LightChannel::Shadowmap;
     case BufferName::Final: return std::nullopt;
     case BufferName::Accumulated: return std::nullopt;
   }
@@ -84,7 +86,6 @@ const std::vector<std::string_view>& passNames() {
 std::string_view untimedReason(Pass p) {
   switch (p) {
     case Pass::VertexTransform: return "skinning and vertex animation run on the CPU (Scene::at): no pass is timed as vertex_transform yet";
-    case Pass::ShadowMaps: return "shadow maps are not implemented yet";
     case Pass::Adaptive: return "both adaptive phases are timed as the shadows pass";
     case Pass::Composite: return "the composite is a debug image made on the CPU, not a timed pass";
     default: return {};

@@ -4,6 +4,7 @@
 #include "passes/denoise/denoise_pass.h"
 #include "passes/frame_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
+#include "passes/shadow_maps/shadow_map_pass.h"
 #include "passes/shadows/shadow_pass.h"
 
 namespace sb::passes {
@@ -16,6 +17,7 @@ const std::vector<GraphEntry>& frameGraph() {
       {"accel",              S::AccelerationStructures, &AccelPass::slots,   &AccelPass::runs,            &AccelPass::make,              M::WithRenderer, {Pass::Blas, Pass::Tlas}},
       {"gbuffer",            S::Frame,                  &GBufferPass::slots, &GBufferPass::runsJittered,   &GBufferPass::makeJittered,   M::WithRenderer, {Pass::Gbuffer}},
       {"gbuffer_unjittered", S::Frame,                  &GBufferPass::slots, &GBufferPass::runsUnjittered, &GBufferPass::makeUnjittered, M::WithRenderer, {Pass::GbufferUnjittered}},
+      {"shadow_maps",        S::Frame,                  &ShadowMapPass::slots, &ShadowMapPass::runs,       &ShadowMapPass::make,          M::OnFirstRun,   {Pass::ShadowMaps}},
       {"shadows",            S::Frame,                  &ShadowPass::slots,  &ShadowPass::runs,           &ShadowPass::make,             M::WithRenderer, {Pass::Shadows}},
       {"denoise",            S::Frame,                  &DenoisePass::slots, &DenoisePass::runs,          &DenoisePass::make,            M::OnFirstRun,   {Pass::Denoise}},
   };

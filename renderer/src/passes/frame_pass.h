@@ -35,7 +35,9 @@ struct FrameContext {
   FrameCounters& counters;
   bool rebuilt = false;                              // SceneBuffers uploaded everything anew: new BLASes
   VkAccelerationStructureKHR tlas = VK_NULL_HANDLE;  // this frame's TLAS, once the accel pass built it
+  uint32_t frame = 0;                                // the scenario's frame index
   std::vector<uint32_t> lightTypes;                  // shared::kLight* per light, in the Frame submission
+  std::vector<Light> lights;                         // the renderer's lights at the frame's time (debug scales applied)
   // The frame's buffers by slot name, from the passes that ran; a later pass's output of a name
   // replaces an earlier one's (the non-jittered G-buffer's depth replaces the jittered one's).
   std::map<std::string, const vk::Buffer*, std::less<>> outputs;

@@ -134,7 +134,7 @@ GraphicsPipeline::GraphicsPipeline(const Device& device, VkPipelineLayout layout
   ci.pColorBlendState = &cb;
   ci.pDynamicState = &dy;
   ci.layout = layout;
-  check(vkCreateGraphicsPipelines(device.handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &mPipeline), "vkCreateGraphicsPipelines (G-buffer)");
+  check(vkCreateGraphicsPipelines(device.handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &mPipeline), ("vkCreateGraphicsPipelines (" + desc.vertex + ")").c_str());
 }
 
 GraphicsPipeline::~GraphicsPipeline() {

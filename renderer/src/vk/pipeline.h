@@ -1,7 +1,7 @@
 #pragma once
 // Pipelines: the shadow ray-tracing pipeline (raygen groups, miss groups, triangle hit groups with an
 // anyhit each), the ray-query variant's compute pipelines, and the G-buffer raster pipeline (dynamic
-// rendering, no render pass objects).
+// rendering, no render pass objects), for the G-buffer and the shadow maps.
 #include "vk/device.h"
 
 #include <string>

@@ -15,6 +15,7 @@ struct LightBuffers {
   std::vector<float> hitT;        // distance to the blocker the anyhit accepted; kNoBlocker (shared/sampling.h) where none
   std::vector<float> rays;        // samples taken (0 where skipped or no surface)
   std::vector<float> denoised;    // the spatial denoiser's V; empty unless renderer.denoiser.enabled
+  std::vector<float> shadowmap;   // the shadow maps' V; empty unless renderer.shadow_maps.enabled
 };
 
 struct LightCounters {

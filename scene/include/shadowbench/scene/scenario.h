@@ -92,10 +92,17 @@ struct DenoiserSettings {
   bool operator==(const DenoiserSettings&) const = default;
 };
 
+// Shadow maps, rendered beside the ray-traced shadows into the `shadowmap` buffer (docs/shadow-maps.md).
 struct ShadowMapSettings {
-  uint32_t cascades = 0;        // far cascades kept as shadow maps; 0 means all ray traced
-  float rayTracedDistance = 0;  // ray-traced up to this view distance (metres) when cascades > 0
-  uint32_t resolution = 1024;
+  bool enabled = false;
+  uint32_t cascades = 3;        // directional lights: orthographic cascades, 1 to 4
+  uint32_t resolution = 1024;   // texels along each side of each view (cascade, cube face)
+  float splitLambda = 0.75f;    // cascade splits: 0 uniform, 1 logarithmic, between a blend (practical split scheme)
+  float maxDistance = 0.0f;     // directional: the view depth the cascades cover; 0 fits it to the geometry
+  bool stabilize = true;        // cascades: texel-snapped, rotation-invariant bounds (no shimmer)
+  float depthBias = 1.0f;       // texels of the view
+  float slopeBias = 1.0f;       // texels per unit of tan(angle between the normal and the light)
+  float rayTracedDistance = 0;  // the hybrid's band start (not implemented yet: refused unless 0)
   bool operator==(const ShadowMapSettings&) const = default;
 };
 
@@ -151,6 +158,9 @@ struct GateSpec {
   std::string metric;  // a name from metricCatalogue()
   std::string pass;    // for cost metrics: the pass, e.g. "shadows"
   BufferName buffer = BufferName::Visibility;
+  // Image metrics: the gate judges metric(buffer) - metric(versus), same region and light: one
+  // technique against another in this run (ray traced better than shadow mapped, by a margin).
+  std::optional<BufferName> versus;
   Region region = Region::All;
   int light = -1;  // -1: every light (the gate holds for each); else the light's index
   Comparison comparison = Comparison::LessEqual;

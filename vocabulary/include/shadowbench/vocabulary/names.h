@@ -18,7 +18,7 @@ struct EnumName {
 };
 
 // ---- Buffers a gate, a curve or a preview reads (docs/metrics.md, "Buffers").
-enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated };
+enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated, Shadowmap };
 const std::vector<EnumName<BufferName>>& bufferNames();
 std::string_view toString(BufferName v);
 
@@ -30,7 +30,7 @@ std::string_view toString(Region v);
 // ---- EXR channels of a frame. Per-light channels are "<prefix>.<light>", vector channels
 // "<prefix>.X|Y|Z".
 // Culled: the reference's reason a light casts no ray at a pixel (reference/src/culling.h).
-enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised, Culled };
+enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised, Culled, Shadowmap };
 std::string channelName(LightChannel c, size_t light);
 enum class VectorChannel : uint8_t { Normal, Position, Motion };
 std::string channelName(VectorChannel c, int axis);  // axis 0..2 (motion has X and Y only)
