@@ -88,6 +88,7 @@ TEST(BaselineValues, AReportShowsTheHistoryItsGatesComparedWith) {
 // 20% slower.
 constexpr double kMeasuredCv = 0.031;
 size_t nightlyGateCount();  // every cost gate of nightly.json, each pass of each scenario: the Šidák split
+size_t shadowGateCount();  // the shadow pass's gates among them
 struct Power {
   double detected = 0.0;      // share of slowed nights whose gate fails
   double falseAlarms = 0.0;   // share of healthy nights on which any of the suite's gates fails
@@ -120,12 +121,12 @@ Power simulate(double cv, size_t runs, size_t gates, double familyAlpha, double 
 }
 
 // One scenario's shadow pass 20% slower, caught by that scenario's gate alone. The Šidák split over
-// every cost gate makes each stricter: with the shadow pass's 17 gates alone it is caught on at
-// least 9 nights in 10; gating the other passes too (69 gates) lowers that, the price of guarding
+// every cost gate makes each stricter: with the shadow pass's 21 gates alone it is caught on at
+// least 9 nights in 10; gating the other passes too (71 gates) lowers that, the price of guarding
 // them (docs/harness.md gives both figures). A slowdown of every scenario's shadow pass is still
 // caught on every night (the next tests).
 TEST(HistoryGatePower, GatingEveryPassCostsOneScenariosShadowGateSomePower) {
-  constexpr size_t kShadowGates = 17;
+  const size_t kShadowGates = shadowGateCount();
   Power alone = simulate(kMeasuredCv, kDefaultBaselineRuns, kShadowGates, kDefaultFamilyAlpha, 0.20, 1);
   Power all = simulate(kMeasuredCv, kDefaultBaselineRuns, nightlyGateCount(), kDefaultFamilyAlpha, 0.20, 1);
   std::cout << "one gate at " << 100 * kMeasuredCv << "% noise catches a 20% slowdown on " << 100 * alone.detected << "% of nights among "
@@ -159,13 +160,17 @@ const std::vector<PassGates>& nightlyCostGates() {
         {"adaptive-rays", 0.052}, {"adaptive-fixed-1", 0.073}, {"adaptive-fixed-3", 0.046}, {"penumbra-overlap-two-lights", 0.057},
         {"lights-spot", 0.039}, {"lights-point", 0.032}, {"lights-rect", 0.143}, {"alpha-foliage", 0.035},
         {"self-shadowing-far", 0.048}, {"light-sweep", 0.074}, {"camera-dolly", 0.035}, {"sponza-sun", 0.024},
-        {"fox-walk", 0.029}, {"denoiser", 0.039}}},
+        {"fox-walk", 0.029}, {"denoiser", 0.039}, {"sm-vs-rt-sun", 0.005}, {"sm-vs-rt-spot", 0.005}, {"sm-vs-rt-point", 0.005},
+        {"sm-vs-rt-rect", 0.006}}},
+      // Only the comparison scenarios render shadow maps (measured over 8 fresh runs of those four).
+      {"shadow_maps", 0.25, 0.50, {{"sm-vs-rt-sun", 0.010}, {"sm-vs-rt-spot", 0.017}, {"sm-vs-rt-point", 0.019}, {"sm-vs-rt-rect", 0.041}}},
       {"gbuffer", 0.25, 0.50,
        {{"jitter-flicker-unjittered", 0.136}, {"jitter-flicker-reconstructed", 0.128}, {"translucency-layers", 0.217},
         {"adaptive-rays", 0.064}, {"adaptive-fixed-1", 0.230}, {"adaptive-fixed-3", 0.068}, {"penumbra-overlap-two-lights", 0.062},
         {"lights-spot", 0.156}, {"lights-point", 0.121}, {"lights-rect", 0.211}, {"alpha-foliage", 0.146},
         {"self-shadowing-far", 0.078}, {"light-sweep", 0.264}, {"camera-dolly", 0.088}, {"sponza-sun", 0.488},
-        {"fox-walk", 0.152}, {"denoiser", 0.137}}},
+        {"fox-walk", 0.152}, {"denoiser", 0.137}, {"sm-vs-rt-sun", 0.011}, {"sm-vs-rt-spot", 0.014}, {"sm-vs-rt-point", 0.018},
+        {"sm-vs-rt-rect", 0.037}}},
       // Only a jittered camera has a non-jittered G-buffer pass of its own.
       {"gbuffer_unjittered", 0.25, 1.00, {{"jitter-flicker-unjittered", 0.181}, {"camera-dolly", 0.095}}},
       {"tlas", 0.25, 1.00,
@@ -173,13 +178,16 @@ const std::vector<PassGates>& nightlyCostGates() {
         {"adaptive-rays", 0.165}, {"adaptive-fixed-1", 0.163}, {"adaptive-fixed-3", 0.184}, {"penumbra-overlap-two-lights", 0.166},
         {"lights-spot", 0.143}, {"lights-point", 0.153}, {"lights-rect", 0.257}, {"alpha-foliage", 0.231},
         {"self-shadowing-far", 0.140}, {"light-sweep", 0.262}, {"camera-dolly", 0.123}, {"sponza-sun", 0.138},
-        {"fox-walk", 0.150}, {"denoiser", 0.213}}},
+        {"fox-walk", 0.150}, {"denoiser", 0.213}, {"sm-vs-rt-sun", 0.031}, {"sm-vs-rt-spot", 0.089}, {"sm-vs-rt-point", 0.149},
+        {"sm-vs-rt-rect", 0.178}}},
       // Only fox-walk deforms its mesh, so only its frames refit a BLAS.
       {"blas", 0.25, 3.00, {{"fox-walk", 0.169}}},
       {"denoise", 0.10, 0.50, {{"denoiser", 0.054}}},
   };
   return t;
 }
+
+size_t shadowGateCount() { return nightlyCostGates().front().gates.size(); }
 
 size_t nightlyGateCount() {
   size_t n = 0;

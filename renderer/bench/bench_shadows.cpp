@@ -108,6 +108,28 @@ void BM_ShadowPass(benchmark::State& state) {
   state.SetLabel(state.range(2) ? "alpha-tested" : "opaque");
 }
 
+// The shadow-map pass (depth of every cascade and the PCSS lookup) on the same frames, at a map
+// resolution, with the same frame's ray-traced shadow pass beside it as a counter. Lavapipe figures:
+// a software raster against a software BVH, which say nothing about either technique's cost on a GPU;
+// nothing gates their ratio. Args: ground cells (0: Sponza), image resolution, map resolution.
+void BM_ShadowMapPass(benchmark::State& state) {
+  Scenario s = benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), false);
+  s.renderer.shadowMaps.enabled = true;
+  s.renderer.shadowMaps.resolution = static_cast<uint32_t>(state.range(2));
+  Scene scene = buildScene(s);
+  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
+  double maps = 0.0, rays = 0.0;
+  for (auto _ : state) {
+    FrameResult f = renderer().renderFrame(s, scene, 0);
+    state.SetIterationTime(f.passMs["shadow_maps"] * 1e-3);
+    maps += f.passMs["shadow_maps"];
+    rays += f.passMs["shadows"];
+  }
+  state.counters["shadows pass ms"] = rays / static_cast<double>(state.iterations());
+  state.counters["Mpixels/s"] = maps > 0 ? static_cast<double>(s.width) * s.height * state.iterations() / (maps * 1e-3) * 1e-6 : 0.0;
+  state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
+}
+
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU; with `culled`
 // false, those of the minimal raygen, which skips no pixel the pass culls.
 std::vector<reference::OcclusionRay> sameRays(const Scenario& s, const FrameResult& f, bool culled = true) {
@@ -303,6 +325,7 @@ BENCHMARK(BM_ShadowPass)->Apply(grid)->Iterations(20);  // frames are short (1-1
 BENCHMARK(BM_ShadowPassMinimal)->Apply(grid)->Iterations(20);
 BENCHMARK(BM_EmbreeOneRay)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_EmbreePacket16)->Apply(grid)->Iterations(10);
+BENCHMARK(BM_ShadowMapPass)->ArgNames({"cells", "res", "map"})->ArgsProduct({{32, 256, 0}, {256}, {512, 2048}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByResolution)->ArgName("res")->RangeMultiplier(2)->Range(128, 1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByTriangles)->ArgName("cells")->RangeMultiplier(2)->Range(16, 512)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByLights)->ArgName("lights")->RangeMultiplier(2)->Range(1, 8)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
