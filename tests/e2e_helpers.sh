@@ -10,7 +10,8 @@ run() { set +e; "$@" >"$work/log" 2>&1; code=$?; set -e; cat "$work/log"; }
 store_backend() {
   if [[ $1 == sqlite ]]; then
     uri=$work/results.sqlite
-    q() { sqlite3 -batch -noheader "$uri" "$1"; }
+    # A query while a run writes waits for its lock rather than failing with "database is locked".
+    q() { sqlite3 -batch -noheader -cmd ".timeout 10000" "$uri" "$1"; }
   else
     local base db
     base=$(cat "$2")

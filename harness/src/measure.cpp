@@ -223,36 +223,48 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
   }
 }
 
+// The buffers the temporal statistics follow: the rays' visibility always, the shadow maps' where the
+// scenario renders them (cascade shimmer is theirs).
+constexpr BufferName kTemporalBuffers[] = {BufferName::Visibility, BufferName::Shadowmap};
+
+bool isTemporalStat(std::string_view name) {
+  return name == "temporal_std_mean" || name == "temporal_std_p99" || name == "temporal_change_mean" || name == "temporal_std_excess";
+}
+
 void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived, MetricMap& out) {
   if (m.references.empty() || m.frames.size() < 2) return;
-  if (!wants(o, {"temporal_std_mean", "temporal_std_p99", "temporal_change_mean", "temporal_std_excess"})) return;
+  if (!wants(o, isTemporalStat)) return;
   const ReferenceFrame& first = m.references.begin()->second;
   bool still = s.still();
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     const std::vector<float>* refV = first.buffers.find(channelName(LightChannel::Visibility, light));
     if (!refV) continue;
-    std::vector<std::vector<float>> frames;
-    for (const RenderedFrame& f : m.frames) {
-      if (const auto* c = bufferChannel(f.buffers, BufferName::Visibility, light)) frames.push_back(*c);
-    }
     std::vector<std::vector<float>> refFrames;
     for (const auto& [k, r] : m.references)
       if (const auto* c = r.buffers.find(channelName(LightChannel::Visibility, light))) refFrames.push_back(*c);
     const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, first.buffers, s, regionOptions(s, o));
-    for (size_t r = 0; r < std::size(kRegions); ++r) {
-      const Region region = kRegions[r];
-      const RegionMask& mask = masks[r];
-      TemporalStats renderer = temporalStats(frames, mask);
-      TemporalStats reference;
-      if (refFrames.size() >= 2) {
-        reference = temporalStats(refFrames, mask);
-      } else if (still) {
-        // A still view's reference does not change: its own flicker is zero by construction.
-        reference.stdMean = reference.stdP99 = reference.changeMean = MetricValue::of(0.0);
-      } else {
-        reference.stdMean = MetricValue::none("the view changes and only one frame has a reference");
+    for (BufferName buffer : kTemporalBuffers) {
+      if (!wants(o, isTemporalStat, buffer)) continue;
+      std::vector<std::vector<float>> frames;
+      for (const RenderedFrame& f : m.frames) {
+        if (const auto* c = bufferChannel(f.buffers, buffer, light)) frames.push_back(*c);
       }
-      for (auto& [name, value] : temporalMetrics(renderer, reference)) out[metricKey(name, BufferName::Visibility, region, light)] = value;
+      if (buffer != BufferName::Visibility && frames.size() < m.frames.size()) continue;  // not written this run
+      for (size_t r = 0; r < std::size(kRegions); ++r) {
+        const Region region = kRegions[r];
+        const RegionMask& mask = masks[r];
+        TemporalStats renderer = temporalStats(frames, mask);
+        TemporalStats reference;
+        if (refFrames.size() >= 2) {
+          reference = temporalStats(refFrames, mask);
+        } else if (still) {
+          // A still view's reference does not change: its own flicker is zero by construction.
+          reference.stdMean = reference.stdP99 = reference.changeMean = MetricValue::of(0.0);
+        } else {
+          reference.stdMean = MetricValue::none("the view changes and only one frame has a reference");
+        }
+        for (auto& [name, value] : temporalMetrics(renderer, reference)) out[metricKey(name, buffer, region, light)] = value;
+      }
     }
   }
 }
@@ -291,8 +303,10 @@ void reprojected(const Scenario& s, const Measurements& m, const MeasureOptions&
   auto none = [&](const std::string& why) {
     out["disoccluded_share"] = MetricValue::none(why);
     for (uint32_t light = 0; light < s.lights.size(); ++light)
-      for (const char* name : {"temporal_reprojected_change", "temporal_reprojected_excess"})
-        out[metricKey(name, BufferName::Visibility, Region::All, light)] = MetricValue::none(why);
+      for (BufferName buffer : kTemporalBuffers)
+        if (buffer == BufferName::Visibility || m.frames.front().buffers.find(channelName(*sb::bufferChannel(buffer), light)))
+          for (const char* name : {"temporal_reprojected_change", "temporal_reprojected_excess"})
+            out[metricKey(name, buffer, Region::All, light)] = MetricValue::none(why);
   };
   std::vector<std::vector<int64_t>> maps(m.frames.size());
   for (uint32_t k = 1; k < m.frames.size(); ++k) {
@@ -312,20 +326,23 @@ void reprojected(const Scenario& s, const Measurements& m, const MeasureOptions&
     maps[k] = reprojectionMap(a, b, *mx, *my, s.width, s.height);
   }
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
-    std::string channel = channelName(LightChannel::Visibility, light);
-    std::vector<std::vector<float>> rendered, truth;
-    for (uint32_t k = 0; k < m.frames.size(); ++k) {
-      const std::vector<float>* v = m.frames[k].buffers.find(channel);
-      const std::vector<float>* t = m.references.at(k).buffers.find(channel);
-      if (!v || !t) break;
-      rendered.push_back(*v);
-      truth.push_back(*t);
+    const std::string truthChannel = channelName(LightChannel::Visibility, light);
+    for (BufferName buffer : kTemporalBuffers) {
+      const std::string channel = channelName(*sb::bufferChannel(buffer), light);
+      std::vector<std::vector<float>> rendered, truth;
+      for (uint32_t k = 0; k < m.frames.size(); ++k) {
+        const std::vector<float>* v = m.frames[k].buffers.find(channel);
+        const std::vector<float>* t = m.references.at(k).buffers.find(truthChannel);
+        if (!v || !t) break;
+        rendered.push_back(*v);
+        truth.push_back(*t);
+      }
+      if (rendered.size() < m.frames.size()) continue;
+      ReprojectedChange c = reprojectedChange(rendered, truth, maps);
+      out[metricKey("temporal_reprojected_change", buffer, Region::All, light)] = c.renderer;
+      out[metricKey("temporal_reprojected_excess", buffer, Region::All, light)] = c.excess;
+      out["disoccluded_share"] = c.disoccludedShare;
     }
-    if (rendered.size() < m.frames.size()) continue;
-    ReprojectedChange c = reprojectedChange(rendered, truth, maps);
-    out[metricKey("temporal_reprojected_change", BufferName::Visibility, Region::All, light)] = c.renderer;
-    out[metricKey("temporal_reprojected_excess", BufferName::Visibility, Region::All, light)] = c.excess;
-    out["disoccluded_share"] = c.disoccludedShare;
   }
 }
 

@@ -92,6 +92,7 @@ std::vector<Variant> variants() {
       {"one frame", Json{{"frames", 1}}},
       {"camera moves, two references", Json{{"camera", kMovingCamera}, {"reference", {{"frames", {0, 2}}}}}},
       {"camera moves, one reference", Json{{"camera", kMovingCamera}, {"reference", {{"frames", {1}}}}}},
+      {"camera moves, shadow maps on", Json{{"camera", kMovingCamera}, {"renderer", {{"shadow_maps", {{"enabled", true}}}}}}},
   };
 }
 

@@ -162,8 +162,9 @@ const std::vector<PassGates>& nightlyCostGates() {
         {"self-shadowing-far", 0.048}, {"light-sweep", 0.074}, {"camera-dolly", 0.035}, {"sponza-sun", 0.024},
         {"fox-walk", 0.029}, {"denoiser", 0.039}, {"sm-vs-rt-sun", 0.005}, {"sm-vs-rt-spot", 0.005}, {"sm-vs-rt-point", 0.005},
         {"sm-vs-rt-rect", 0.006}}},
-      // Only the comparison scenarios render shadow maps (measured over 8 fresh runs of those four).
-      {"shadow_maps", 0.25, 0.50, {{"sm-vs-rt-sun", 0.010}, {"sm-vs-rt-spot", 0.017}, {"sm-vs-rt-point", 0.019}, {"sm-vs-rt-rect", 0.041}}},
+      // Only the shadow-map scenarios render shadow maps (measured over 8 fresh runs of them alone).
+      {"shadow_maps", 0.25, 0.50,
+       {{"sm-vs-rt-sun", 0.010}, {"sm-vs-rt-spot", 0.017}, {"sm-vs-rt-point", 0.019}, {"sm-vs-rt-rect", 0.041}}},
       {"gbuffer", 0.25, 0.50,
        {{"jitter-flicker-unjittered", 0.136}, {"jitter-flicker-reconstructed", 0.128}, {"translucency-layers", 0.217},
         {"adaptive-rays", 0.064}, {"adaptive-fixed-1", 0.230}, {"adaptive-fixed-3", 0.068}, {"penumbra-overlap-two-lights", 0.062},

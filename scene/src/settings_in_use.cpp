@@ -229,7 +229,9 @@ std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const Me
     return motionNeeded(sc, name);
   }
   if (m.kind == MetricKind::Temporal) {
-    if (b != BufferName::Visibility) return Unmeasured{"buffer", "temporal metrics are measured on the visibility buffer only"};
+    if (b != BufferName::Visibility && (b != BufferName::Shadowmap || name == "lag_frames"))
+      return Unmeasured{"buffer", "temporal metrics are measured on the visibility and shadowmap buffers (lag_frames on visibility only)"};
+    if (auto why = unwrittenBuffer(s, sc, b)) return Unmeasured{"buffer", *why};
     if (!m.perRegion && region != Region::All)
       return Unmeasured{"region", "metric " + name + " is measured over the whole image: region must be \"all\""};
     if (sc.frames < 2) return Unmeasured{"metric", "temporal metrics need at least 2 timed frames, and frames is 1"};

@@ -9,8 +9,8 @@ const std::map<std::string_view, KeyList>& suiteKeys() {
   static const std::map<std::string_view, KeyList> kKeys = {
       {"suite", {"$schema", "schema_version", "name", "description", "defaults", "cost_gates", "scenarios"}},
       {"cost_gate", {"pass", "threshold"}},
-      {"scenario", {"name", "description", "tags", "resolution", "frames", "warmup_frames", "timing_frames", "frame_rate", "time_limit_s", "camera",
-                    "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"}},
+      {"scenario", {"name", "description", "tags", "resolution", "frames", "warmup_frames", "timing_frames", "frame_rate", "time_limit_s", "cost_gates",
+                    "camera", "jitter", "lights", "geometry", "renderer", "reference", "seeds", "gates", "curves", "known_bad"}},
       {"camera", {"eye", "target", "up", "fov_y_deg", "near", "far", "path"}},
       {"camera.path", {"t", "eye", "target", "up", "fov_y_deg"}},
       {"jitter", {"sequence", "length"}},
@@ -55,7 +55,7 @@ const KeyList& scenarioOnlyKeys() {
 }
 
 const KeyList& controlFixedKeys() {
-  static const KeyList kKeys = {"name", "description", "gates", "curves", "known_bad"};
+  static const KeyList kKeys = {"name", "description", "gates", "curves", "cost_gates", "known_bad"};
   return kKeys;
 }
 

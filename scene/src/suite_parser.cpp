@@ -613,7 +613,13 @@ Suite parseSuiteText(std::string_view text, const std::string& displayName, cons
     if (!defaults.missing()) layers.push_back(defaults.layers().front());
     Node merged(std::move(layers));
     Scenario sc = parseScenario(c, merged, true);
-    for (const CostGate& cg : costGates) {
+    // cost_gates false: the suite's cost gates leave this scenario out (another scenario's guard the same
+    // passes on the same work, and each extra gate costs every gate some power: docs/harness.md). Read
+    // here, not into the Scenario: once the gates are resolved it has done its work.
+    const bool takesCostGates = r.boolean(merged, "cost_gates", true);
+    if (!takesCostGates && costGates.empty())
+      r.error(merged.child("cost_gates"), "has no effect: this suite has no cost_gates for the scenario to leave out");
+    for (const CostGate& cg : takesCostGates ? costGates : std::vector<CostGate>{}) {
       std::string name = "cost-" + cg.pass;
       bool own = std::any_of(sc.gates.begin(), sc.gates.end(), [&](const GateSpec& g) { return g.name == name; });
       if (own || detail::untimedPass(merged, sc, cg.pass)) continue;

@@ -187,6 +187,10 @@ const Case kCases[] = {
      "scenarios[0].gates[0].versus", "a baseline gate compares with another run"},
     {"versus_unwritten", R"({"gates": [{"metric": "rmse", "versus": "shadowmap", "threshold": 1}]})", true, "scenarios[0].gates[0].versus",
      "only the shadow_maps pass writes the shadowmap buffer"},
+    {"cost_gates_without_any", R"({"cost_gates": false})", true, "scenarios[0].cost_gates",
+     "has no effect: this suite has no cost_gates for the scenario to leave out"},
+    {"cost_gates_in_a_control", R"({"known_bad": [{"name": "k", "description": "d", "set": {"cost_gates": false}}]})", true,
+     "scenarios[0].known_bad[0].set.cost_gates", "a control changes how the scenario renders, not its cost_gates"},
     {"gate_shadowmap_without_shadow_maps", R"({"gates": [{"metric": "rmse", "buffer": "shadowmap", "threshold": 1}]})", true,
      "scenarios[0].gates[0].buffer", "only the shadow_maps pass writes the shadowmap buffer, and renderer.shadow_maps.enabled is false by default"},
     {"adaptive_threshold_while_off", R"({"renderer": {"adaptive": {"hit_t_threshold": 0.25}}})", true,
@@ -258,7 +262,11 @@ const Case kCases[] = {
        "lights": [{"type": "point", "position": [0, 5, 0], "keyframes": [{"t": 0}, {"t": 1, "position": [1, 5, 0]}]}]})", true,
      "scenarios[0].gates[0].buffer", "the accumulated buffer is the mean of a still view's frames, and here lights[0] has keyframes"},
     {"gate_temporal_on_denoised", R"({"renderer": {"denoiser": {"enabled": true}}, "gates": [{"metric": "temporal_std_mean", "buffer": "denoised", "threshold": 1}]})",
-     true, "scenarios[0].gates[0].buffer", "temporal metrics are measured on the visibility buffer only"},
+     true, "scenarios[0].gates[0].buffer", "temporal metrics are measured on the visibility and shadowmap buffers (lag_frames on visibility only)"},
+    {"gate_temporal_on_shadowmap_off", R"({"gates": [{"metric": "temporal_std_mean", "buffer": "shadowmap", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].buffer", "only the shadow_maps pass writes the shadowmap buffer"},
+    {"gate_lag_on_shadowmap", R"({"renderer": {"shadow_maps": {"enabled": true}}, "gates": [{"metric": "lag_frames", "buffer": "shadowmap", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].buffer", "lag_frames on visibility only"},
     {"gate_lag_in_a_region", R"({"gates": [{"metric": "lag_frames", "region": "penumbra", "threshold": 1}]})", true,
      "scenarios[0].gates[0].region", "measured over the whole image: region must be \"all\""},
     {"gate_lag_when_nothing_moves", R"({"gates": [{"metric": "lag_frames", "threshold": 1}]})", true, "scenarios[0].gates[0].metric",
@@ -428,7 +436,10 @@ TEST(SuiteParser, SuiteCostGatesReachEveryScenarioThatTimesThePass) {
   Json own = baseScenario();
   own["name"] = "own";
   own["gates"].push_back(Json{{"name", "cost-shadows"}, {"metric", "pass_ms"}, {"pass", "shadows"}, {"comparison", "baseline"}, {"threshold", 0.5}});
-  doc["scenarios"] = Json::array({plain, denoised, own});
+  Json none = baseScenario();
+  none["name"] = "none";
+  none["cost_gates"] = false;
+  doc["scenarios"] = Json::array({plain, denoised, own, none});
   Suite s;
   Diagnostics d = parseText(doc.dump(), &s);
   ASSERT_TRUE(d.empty()) << d.str();
@@ -445,6 +456,7 @@ TEST(SuiteParser, SuiteCostGatesReachEveryScenarioThatTimesThePass) {
   EXPECT_EQ(costGates(s.scenarios[1]), (std::map<std::string, double>{{"cost-shadows:shadows", 0.15}, {"cost-denoise:denoise", 0.2}}));
   EXPECT_EQ(costGates(s.scenarios[2]), (std::map<std::string, double>{{"cost-shadows:shadows", 0.5}})) << "the scenario's own gate wins";
   EXPECT_EQ(s.scenarios[0].gates.back().where.path, "cost_gates[0]");
+  EXPECT_TRUE(costGates(s.scenarios[3]).empty()) << "cost_gates false leaves the suite's out";
 }
 
 TEST(SuiteParser, SuiteCostGatesOnPassesNoFrameTimesAreRefused) {
