@@ -112,10 +112,9 @@ void BM_ShadowPass(benchmark::State& state) {
 // resolution, with the same frame's ray-traced shadow pass beside it as a counter. Lavapipe figures:
 // a software raster against a software BVH, which say nothing about either technique's cost on a GPU;
 // nothing gates their ratio. Args: ground cells (0: Sponza), image resolution, map resolution.
-void BM_ShadowMapPass(benchmark::State& state) {
-  Scenario s = benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), false);
+void timeShadowMapPass(benchmark::State& state, Scenario s, uint32_t mapResolution) {
   s.renderer.shadowMaps.enabled = true;
-  s.renderer.shadowMaps.resolution = static_cast<uint32_t>(state.range(2));
+  s.renderer.shadowMaps.resolution = mapResolution;
   Scene scene = buildScene(s);
   for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
   double maps = 0.0, rays = 0.0;
@@ -128,6 +127,34 @@ void BM_ShadowMapPass(benchmark::State& state) {
   state.counters["shadows pass ms"] = rays / static_cast<double>(state.iterations());
   state.counters["Mpixels/s"] = maps > 0 ? static_cast<double>(s.width) * s.height * state.iterations() / (maps * 1e-3) * 1e-6 : 0.0;
   state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
+}
+
+void BM_ShadowMapPass(benchmark::State& state) {
+  timeShadowMapPass(state, benchScenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), false),
+                    static_cast<uint32_t>(state.range(2)));
+}
+
+// Each light type's layout on the 32-cell ground: 0 the sun's 3 cascades, 1 a spot's perspective map,
+// 2 a point light's cube, 3 a rect light's perspective map. Args: light type, map resolution.
+void BM_ShadowMapPassByLight(benchmark::State& state) {
+  const Json lights[] = {
+      Json{{"type", "directional"}, {"direction", {0.5, -0.6, -0.6}}, {"angular_diameter_deg", 1}},
+      Json{{"type", "spot"}, {"position", {0, 6, 4}}, {"direction", {0, -1, -0.5}}, {"outer_cone_deg", 50}, {"radius", 0.2}, {"range", 30}},
+      Json{{"type", "point"}, {"position", {0, 3, 2}}, {"radius", 0.2}, {"range", 30}},
+      Json{{"type", "rect"}, {"position", {0, 6, 4}}, {"direction", {0, -1, -0.5}}, {"up", {0, 0, 1}}, {"size", {1, 0.5}}, {"cone_deg", 60},
+           {"range", 30}},
+  };
+  Json scenario = {{"name", "bench"},
+                   {"description", "shadow-map pass by light type"},
+                   {"resolution", {256, 256}},
+                   {"frames", 1},
+                   {"camera", {{"eye", {0, 6, 14}}, {"target", {0, 0, 0}}, {"fov_y_deg", 60}}},
+                   {"lights", Json::array({lights[state.range(0)]})},
+                   {"geometry", Json::array({Json{{"procedural", "grazing_ground"},
+                                                  {"params", {{"size", 40}, {"cells", 32}, {"posts", 16}, {"post_spacing", 2.0}}}}})}};
+  timeShadowMapPass(state, parseBench(scenario), static_cast<uint32_t>(state.range(1)));
+  static const char* kNames[] = {"directional, 3 cascades", "spot, perspective", "point, cube", "rect, perspective"};
+  state.SetLabel(std::string(kNames[state.range(0)]) + "; lavapipe: software raster and BVH, no GPU figure");
 }
 
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU; with `culled`
@@ -326,6 +353,7 @@ BENCHMARK(BM_ShadowPassMinimal)->Apply(grid)->Iterations(20);
 BENCHMARK(BM_EmbreeOneRay)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_EmbreePacket16)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_ShadowMapPass)->ArgNames({"cells", "res", "map"})->ArgsProduct({{32, 256, 0}, {256}, {512, 2048}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_ShadowMapPassByLight)->ArgNames({"light", "map"})->ArgsProduct({{0, 1, 2, 3}, {512, 2048}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByResolution)->ArgName("res")->RangeMultiplier(2)->Range(128, 1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByTriangles)->ArgName("cells")->RangeMultiplier(2)->Range(16, 512)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByLights)->ArgName("lights")->RangeMultiplier(2)->Range(1, 8)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
