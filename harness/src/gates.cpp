@@ -113,12 +113,12 @@ std::vector<std::string> gateKeys(const Scenario& s, const GateSpec& g, const Me
   return keys;
 }
 
-// The key of a versus gate's second buffer beside one of its first buffer's keys.
-std::string versusKey(const std::string& key, const GateSpec& g) {
-  const std::string from = "/" + std::string(toString(g.buffer)) + "/", to = "/" + std::string(toString(*g.versus)) + "/";
-  std::string out = key;
-  out.replace(out.find(from), from.size(), to);
-  return out;
+// A versus gate's keys on its second buffer, one beside each of gateKeys' (empty without versus).
+std::vector<std::string> versusKeys(const Scenario& s, const GateSpec& g, const MetricInfo* info) {
+  if (!g.versus) return {};
+  GateSpec other = g;
+  other.buffer = *g.versus;
+  return gateKeys(s, other, info);
 }
 
 int severity(Verdict v) { return v == Verdict::Fail ? 3 : v == Verdict::Inconclusive ? 2 : v == Verdict::Pass ? 1 : 0; }
@@ -139,11 +139,13 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
       auto it = metrics.find(key);
       return it == metrics.end() ? MetricValue::none("the run did not measure " + key) : it->second;
     };
-    for (const std::string& key : keys) {
+    const std::vector<std::string> others = versusKeys(s, g, info);
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const std::string& key = keys[k];
       MetricValue value = find(key);
       std::string read = key;
       if (g.versus) {  // the difference of the two buffers' values, null with the first missing one's reason
-        const std::string other = versusKey(key, g);
+        const std::string& other = others[k];
         const MetricValue b = find(other);
         read = key + " - " + other;
         value = !value.value ? value : !b.value ? b : MetricValue::of(*value.value - *b.value);
@@ -170,11 +172,11 @@ std::vector<std::string> baselineMetricKeys(const Scenario& s) {
 
 std::vector<std::string> gateMetricKeys(const Scenario& s, const std::vector<GateSpec>& gates) {
   std::vector<std::string> out;
-  for (const GateSpec& g : gates)
-    for (std::string& k : gateKeys(s, g, findMetric(g.metric))) {
-      if (g.versus) out.push_back(versusKey(k, g));
-      out.push_back(std::move(k));
-    }
+  for (const GateSpec& g : gates) {
+    const MetricInfo* info = findMetric(g.metric);
+    for (std::string& k : versusKeys(s, g, info)) out.push_back(std::move(k));
+    for (std::string& k : gateKeys(s, g, info)) out.push_back(std::move(k));
+  }
   return out;
 }
 

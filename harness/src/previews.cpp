@@ -70,14 +70,17 @@ void writeImages(const RunOptions& o, const Suite& suite, const Scenario& s, con
     r.images[role] = file.generic_string();
   };
 
-  std::vector<float> diff(test->size());
-  for (size_t i = 0; i < diff.size(); ++i) diff[i] = std::abs((*test)[i] - (*truth)[i]);
+  auto fromTruth = [&](const std::vector<float>& v) {  // |v - reference| per pixel
+    std::vector<float> d(v.size());
+    for (size_t i = 0; i < d.size(); ++i) d[i] = std::abs(v[i] - (*truth)[i]);
+    return d;
+  };
+  const std::vector<float> diff = fromTruth(*test);
   const std::pair<const char*, const std::vector<float>*> greys[] = {{"renderer", test}, {"reference", truth}, {"difference", &diff}};
   for (const auto& [role, values] : greys) save(role, [&](const fs::path& f) { writePngGrey(f, s.width, s.height, *values); });
   // The shadow maps' result beside the rays', on the same scale, where the scenario renders both.
   if (const std::vector<float>* sm = m.frames[k].buffers.find(channelName(LightChannel::Shadowmap, 0))) {
-    std::vector<float> smDiff(sm->size());
-    for (size_t i = 0; i < smDiff.size(); ++i) smDiff[i] = std::abs((*sm)[i] - (*truth)[i]);
+    const std::vector<float> smDiff = fromTruth(*sm);
     save("shadowmap", [&](const fs::path& f) { writePngGrey(f, s.width, s.height, *sm); });
     save("shadowmap_difference", [&](const fs::path& f) { writePngGrey(f, s.width, s.height, smDiff); });
   }

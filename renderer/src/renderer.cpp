@@ -53,16 +53,6 @@ bool forceStaging(const RendererOptions& o) {
   return o.forceStaging || (env && std::string(env) == "1");
 }
 
-uint32_t lightTypeCode(LightType t) {
-  switch (t) {
-    case LightType::Directional: return shared::kLightDirectional;
-    case LightType::Spot: return shared::kLightSpot;
-    case LightType::Point: return shared::kLightPoint;
-    case LightType::Rect: return shared::kLightRect;
-  }
-  return shared::kLightDirectional;
-}
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -139,7 +129,6 @@ FrameResult Renderer::Impl::render(const Scenario& s, const Scene& scene, uint32
   sceneBuffers.updateInstances(geometry);
   runSubmission(passes::Submission::AccelerationStructures, f);
   f.lights = uploadFrameInputs(s, frame, t);
-  for (const Light& l : f.lights) f.lightTypes.push_back(lightTypeCode(l.type));
   descriptors.bindBuffer(shared::kBindFrame, uniforms);
   descriptors.bindBuffer(shared::kBindLights, lights);
   sceneBuffers.bind(descriptors);
@@ -172,7 +161,7 @@ void Renderer::Impl::runSubmission(passes::Submission submission, passes::FrameC
 }
 
 // The frame's uniforms and lights, written where the shaders read them; the lights as the renderer
-// sees them (their types pick each light's raygen; the shadow maps' views follow them).
+// sees them (their types pick each light's raygen, the shadow maps' views follow them).
 std::vector<Light> Renderer::Impl::uploadFrameInputs(const Scenario& s, uint32_t frame, double t) {
   std::vector<Light> seen;
   std::vector<shared::ShadowLight> shadowLights;

@@ -161,8 +161,7 @@ TEST(ShadowMapViews, DefaultDistanceFitsTheGeometry) {
   const glm::vec3 eye = pose.eye, forward = glm::normalize(pose.target - eye);
   float farthest = 0.0f;
   for (int i = 0; i < 8; ++i) {
-    glm::vec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-    farthest = std::max(farthest, glm::dot(c - eye, forward));
+    farthest = std::max(farthest, glm::dot(b.corner(i) - eye, forward));
   }
   EXPECT_GE(f.lights[0].maxDistance, farthest);
   EXPECT_LE(f.lights[0].maxDistance, 1.125f * farthest + 1e-3f);

@@ -7,10 +7,7 @@ namespace sb {
 Bounds Bounds::transformed(const glm::mat4& m) const {
   Bounds out;
   if (empty()) return out;
-  for (int corner = 0; corner < 8; ++corner) {
-    glm::vec3 p{(corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z};
-    out.extend(glm::vec3(m * glm::vec4(p, 1.0f)));
-  }
+  for (int i = 0; i < 8; ++i) out.extend(glm::vec3(m * glm::vec4(corner(i), 1.0f)));
   return out;
 }
 

@@ -127,7 +127,7 @@ struct ShadowMapView {
 // A light's shadow map: which views hold it and how it is filtered (docs/shadow-maps.md).
 struct ShadowMapLight {
   vec4 cascadeFar;     // cascades: each cascade's far end, metres of view depth along `forward`
-  vec4 forward;        // xyz: the camera's unit view direction (cascade selection)
+  vec4 forward;        // cascades: xyz, the camera's unit view direction (which cascade a pixel reads)
   uint firstView;      // into ShadowMapView[] and the atlas
   uint viewCount;
   uint kind;           // kShadowMap*

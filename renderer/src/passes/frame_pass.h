@@ -36,14 +36,13 @@ struct FrameContext {
   bool rebuilt = false;                              // SceneBuffers uploaded everything anew: new BLASes
   VkAccelerationStructureKHR tlas = VK_NULL_HANDLE;  // this frame's TLAS, once the accel pass built it
   uint32_t frame = 0;                                // the scenario's frame index
-  std::vector<uint32_t> lightTypes;                  // shared::kLight* per light, in the Frame submission
-  std::vector<Light> lights;                         // the renderer's lights at the frame's time (debug scales applied)
+  std::vector<Light> lights;                         // the renderer's lights at the frame's time (debug scales applied), in the Frame submission
   // The frame's buffers by slot name, from the passes that ran; a later pass's output of a name
   // replaces an earlier one's (the non-jittered G-buffer's depth replaces the jittered one's).
   std::map<std::string, const vk::Buffer*, std::less<>> outputs;
 
   // Shadow rays need a TLAS and a light; without them every pixel is unlit and unshadowed alike (V 0).
-  bool traced() const { return tlas != VK_NULL_HANDLE && !lightTypes.empty(); }
+  bool traced() const { return tlas != VK_NULL_HANDLE && !lights.empty(); }
 };
 
 class FramePass {

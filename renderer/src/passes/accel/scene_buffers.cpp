@@ -164,4 +164,19 @@ void SceneBuffers::bind(vk::FrameDescriptors& d) const {
   d.bindBuffer(shared::kBindInstances, mInstances);
 }
 
+void SceneBuffers::drawRaster(VkCommandBuffer cmd, const vk::FrameDescriptors& descriptors, uint32_t camera) const {
+  VkBuffer vbs[2] = {mPositions.handle(), mUvs.handle()};
+  VkDeviceSize offsets[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
+  vkCmdBindIndexBuffer(cmd, mIndices.handle(), 0, VK_INDEX_TYPE_UINT32);
+  // The instance table was written in FrameGeometry order.
+  for (uint32_t i = 0; i < mInstanceCount; ++i) {
+    const MeshRange& r = mRanges[mInstanceMeshes[i]];
+    if (r.kind == MaterialKind::Translucent) continue;
+    shared::PushConstants pc{i, 0, camera, 0};
+    vkCmdPushConstants(cmd, descriptors.layout(), vk::FrameDescriptors::kStages, 0, sizeof(pc), &pc);
+    vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, static_cast<int32_t>(r.firstVertex), 0);
+  }
+}
+
 }  // namespace sb::passes

@@ -31,6 +31,10 @@ class SceneBuffers {
   // The raster instance table for this frame, with last frame's transforms for motion vectors.
   void updateInstances(const FrameGeometry& geometry);
   void bind(vk::FrameDescriptors& descriptors) const;
+  // Inside a raster pass, its pipeline and set bound: every instance the raster draws, in FrameGeometry
+  // order, each with its index and `camera` (PushConstants). Translucent geometry is not drawn: it
+  // writes no depth, in the G-buffer (as in the talk) and in a shadow map (which cannot count layers).
+  void drawRaster(VkCommandBuffer cmd, const vk::FrameDescriptors& descriptors, uint32_t camera) const;
 
   const std::vector<MeshRange>& meshes() const { return mRanges; }
   const vk::Buffer& positions() const { return mPositions; }

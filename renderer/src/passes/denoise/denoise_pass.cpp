@@ -33,7 +33,7 @@ void DenoisePass::resize(uint32_t width, uint32_t height, uint32_t lights) {
 }
 
 void DenoisePass::prepare(FrameContext& frame) {
-  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lightTypes.size()));
+  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lights.size()));
   frame.descriptors.bindBuffer(shared::kBindDenoiseScratch, mScratch);
   frame.descriptors.bindBuffer(shared::kBindDenoised, mDenoised);
 }
@@ -46,7 +46,7 @@ const vk::Buffer* DenoisePass::output(std::string_view slot) const {
 
 void DenoisePass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vk::PassTimer& timer = frame.timer;
-  const uint32_t lights = static_cast<uint32_t>(frame.lightTypes.size());
+  const uint32_t lights = static_cast<uint32_t>(frame.lights.size());
   timer.begin(cmd, Pass::Denoise);
   // The shadow pass's outputs are written before this reads them.
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -71,7 +71,6 @@ void GBufferPass::resize(uint32_t width, uint32_t height) {
 
 void GBufferPass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vk::PassTimer& timer = frame.timer;
-  const SceneBuffers& scene = frame.sceneBuffers;
   timer.begin(cmd, mPass);
   vk::transition(cmd, mDepth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
   vk::transition(cmd, mNormal, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
@@ -106,19 +105,7 @@ void GBufferPass::record(VkCommandBuffer cmd, FrameContext& frame) {
   VkRect2D sc{{0, 0}, {mWidth, mHeight}};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &sc);
-  VkBuffer vbs[2] = {scene.positions().handle(), scene.uvs().handle()};
-  VkDeviceSize offsets[2] = {0, 0};
-  vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
-  vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-  // The instance table was written in FrameGeometry order; draw each instance of a drawn material kind.
-  const auto& ranges = scene.meshes();
-  for (uint32_t i = 0; i < scene.instanceCount(); ++i) {
-    const MeshRange& r = ranges[scene.instanceMesh(i)];
-    if (r.kind == MaterialKind::Translucent) continue;
-    shared::PushConstants pc{i, 0, mCamera, 0};
-    vkCmdPushConstants(cmd, mDescriptors.layout(), vk::FrameDescriptors::kStages, 0, sizeof(pc), &pc);
-    vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, static_cast<int32_t>(r.firstVertex), 0);
-  }
+  frame.sceneBuffers.drawRaster(cmd, mDescriptors, mCamera);
   vkCmdEndRendering(cmd);
   vk::transition(cmd, mDepth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   vk::transition(cmd, mNormal, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);

@@ -77,11 +77,7 @@ const vk::Buffer* ShadowMapPass::output(std::string_view slot) const {
 }
 
 void ShadowMapPass::record(VkCommandBuffer cmd, FrameContext& frame) {
-  const SceneBuffers& scene = frame.sceneBuffers;
   frame.timer.begin(cmd, Pass::ShadowMaps);
-  VkBuffer vbs[2] = {scene.positions().handle(), scene.uvs().handle()};
-  VkDeviceSize offsets[2] = {0, 0};
-  const auto& ranges = scene.meshes();
   // One depth image, drawn and copied into the atlas view by view: a map's memory is its share of the
   // atlas, not a second image per view.
   for (uint32_t view = 0; view < mViews; ++view) {
@@ -103,15 +99,7 @@ void ShadowMapPass::record(VkCommandBuffer cmd, FrameContext& frame) {
     VkRect2D sc{{0, 0}, {mResolution, mResolution}};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
-    vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
-    vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-    for (uint32_t i = 0; i < scene.instanceCount(); ++i) {
-      const MeshRange& r = ranges[scene.instanceMesh(i)];
-      if (r.kind == MaterialKind::Translucent) continue;  // a depth map cannot count layers
-      shared::PushConstants pc{i, 0, view, 0};
-      vkCmdPushConstants(cmd, mDescriptors.layout(), vk::FrameDescriptors::kStages, 0, sizeof(pc), &pc);
-      vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, static_cast<int32_t>(r.firstVertex), 0);
-    }
+    frame.sceneBuffers.drawRaster(cmd, mDescriptors, view);  // the view is the camera the vertex stage reads
     vkCmdEndRendering(cmd);
     vk::transition(cmd, mDepth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     VkBufferImageCopy c{};

@@ -59,17 +59,12 @@ shared::ShadowMapView perspectiveView(glm::dvec3 from, glm::dvec3 axis, glm::dve
   return v;
 }
 
-// The light-space depth range of the geometry's bounds, to extend a cascade towards the light.
-std::pair<double, double> boundsDepth(const glm::dmat3& rows, const Bounds& b) {
-  double lo = 1e300, hi = -1e300;
-  if (b.empty()) return {0.0, 0.0};
-  for (int i = 0; i < 8; ++i) {
-    glm::dvec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-    double z = (rows * c).z;
-    lo = std::min(lo, z);
-    hi = std::max(hi, z);
-  }
-  return {lo, hi};
+// The light-space depth of the geometry's bounds nearest the light, to extend a cascade towards it.
+double nearestDepth(const glm::dmat3& rows, const Bounds& b) {
+  if (b.empty()) return 0.0;
+  double lo = 1e300;
+  for (int i = 0; i < 8; ++i) lo = std::min(lo, (rows * glm::dvec3(b.corner(i))).z);
+  return lo;
 }
 
 // max_distance 0: the cascades end where the geometry does, the farthest view depth of its bounds' corners
@@ -78,10 +73,7 @@ std::pair<double, double> boundsDepth(const glm::dmat3& rows, const Bounds& b) {
 float fittedDistance(const Scenario& s, glm::dvec3 eye, glm::dvec3 forward, const Bounds& b) {
   double d = 0.0;
   if (!b.empty())
-    for (int i = 0; i < 8; ++i) {
-      glm::dvec3 c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-      d = std::max(d, glm::dot(c - eye, forward));
-    }
+    for (int i = 0; i < 8; ++i) d = std::max(d, glm::dot(glm::dvec3(b.corner(i)) - eye, forward));
   d = std::clamp(d, 2.0 * s.camera.nearZ, static_cast<double>(s.camera.farZ));
   const double step = std::exp2(std::floor(std::log2(d))) / 8.0;
   return static_cast<float>(std::min(std::ceil(d / step) * step, static_cast<double>(s.camera.farZ)));
@@ -97,7 +89,7 @@ void addCascades(const Scenario& s, const CameraPose& pose, const Light& l, cons
   const float farZ = sm.maxDistance > 0.0f ? std::min(sm.maxDistance, s.camera.farZ) : fittedDistance(s, eye, forward, scene);
   const std::vector<float> splits = cascadeSplits(s.camera.nearZ, farZ, sm.cascades, sm.splitLambda);
   const glm::dmat3 rows = basisAlong(glm::dvec3(l.direction));
-  const double sceneNear = boundsDepth(rows, scene).first;
+  const double sceneNear = nearestDepth(rows, scene);
   sl.kind = shared::kShadowMapCascades;
   sl.viewCount = sm.cascades;
   sl.maxDistance = farZ;
@@ -156,7 +148,6 @@ void addPerspective(const Scenario& s, const CameraPose& pose, const Light& l, S
   const double nearZ = farZ * 1e-3;
   const float halfAngleDeg = l.type == LightType::Spot ? l.outerConeDeg : l.type == LightType::Rect ? l.coneDeg : 90.0f;
   sl.lightSize = l.type == LightType::Rect ? 0.5f * glm::length(l.size) : l.radius;
-  sl.forward = glm::vec4(glm::vec3(glm::normalize(glm::dvec3(pose.target) - eye)), 0.0f);
   if (l.type != LightType::Point && halfAngleDeg <= kMaxPerspectiveHalfAngleDeg) {
     glm::dvec3 axis = glm::normalize(glm::dvec3(l.direction));
     glm::dvec3 up = std::abs(axis.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);

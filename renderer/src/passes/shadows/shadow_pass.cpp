@@ -1,5 +1,6 @@
 #include "passes/shadows/shadow_pass.h"
 
+#include "shadowbench/scene/shadow_light.h"
 #include "shared/host_device.h"
 
 #include <string>
@@ -80,7 +81,7 @@ void ShadowPass::prepare(FrameContext& frame) {
   // Before anything is recorded, so that a refused frame leaves no command buffer half written.
   if (frame.scenario.renderer.adaptive.enabled && mTracing == ShadowTracing::Minimal)
     throw RenderError("scenario '" + frame.scenario.name + "': the minimal shadow raygen (renderer_bench) traces phase 1 only, and renderer.adaptive.enabled is true");
-  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lightTypes.size()));
+  resize(frame.scenario.width, frame.scenario.height, static_cast<uint32_t>(frame.lights.size()));
   vk::FrameDescriptors& d = frame.descriptors;
   d.bindBuffer(shared::kBindPosition, mPosition);
   d.bindBuffer(shared::kBindVisibility, mVisibility);
@@ -116,7 +117,7 @@ void ShadowPass::trace(VkCommandBuffer cmd, uint32_t phase, uint32_t lightType, 
 
 void ShadowPass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vk::PassTimer& timer = frame.timer;
-  const std::vector<uint32_t>& lightTypes = frame.lightTypes;
+  const std::vector<Light>& lights = frame.lights;
   const bool adaptive = frame.scenario.renderer.adaptive.enabled;
   const VkPipelineBindPoint point = mTracing == ShadowTracing::RayQuery ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_RAY_TRACING_KHR;
   timer.begin(cmd, Pass::Shadows);
@@ -125,12 +126,12 @@ void ShadowPass::record(VkCommandBuffer cmd, FrameContext& frame) {
                     mStage, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   if (mTracing != ShadowTracing::RayQuery) vkCmdBindPipeline(cmd, point, mPipeline->handle());
   mDescriptors.bind(cmd, point);
-  for (uint32_t i = 0; i < lightTypes.size(); ++i) trace(cmd, 1, lightTypes[i], i);
+  for (uint32_t i = 0; i < lights.size(); ++i) trace(cmd, 1, shadowLightType(lights[i].type), i);
   if (adaptive) {
     // Phase 2 reads the neighbours' phase-1 results: all of phase 1 must have landed.
     vk::memoryBarrier(cmd, mStage, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       mStage, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    for (uint32_t i = 0; i < lightTypes.size(); ++i) trace(cmd, 2, lightTypes[i], i);
+    for (uint32_t i = 0; i < lights.size(); ++i) trace(cmd, 2, shadowLightType(lights[i].type), i);
   }
   vk::memoryBarrier(cmd, mStage, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_MEMORY_READ_BIT);

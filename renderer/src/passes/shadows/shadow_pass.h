@@ -26,7 +26,7 @@ class ShadowPass final : public FramePass {
   ShadowPass(const vk::Device& device, const vk::FrameDescriptors& descriptors, ShadowTracing tracing);
 
   void prepare(FrameContext& frame) override;
-  // One raygen per light, of its type (frame.lightTypes); phase 2 when renderer.adaptive.enabled.
+  // One raygen per light, of its type (frame.lights); phase 2 when renderer.adaptive.enabled.
   void record(VkCommandBuffer cmd, FrameContext& frame) override;
   const vk::Buffer* output(std::string_view slot) const override;
 

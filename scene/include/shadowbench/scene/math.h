@@ -23,6 +23,8 @@ struct Bounds {
     extend(b.hi);
   }
   glm::vec3 extent() const { return empty() ? glm::vec3(0.0f) : hi - lo; }
+  // Corner i of 8: bit 0 picks hi.x, bit 1 hi.y, bit 2 hi.z.
+  glm::vec3 corner(int i) const { return {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z}; }
   Bounds transformed(const glm::mat4& m) const;
 };
 

@@ -6,5 +6,7 @@
 namespace sb {
 
 shared::ShadowLight toShadowLight(const Light& light);
+// shared::kLight* of a light type: ShadowLight::type, and which raygen the renderer traces it with.
+uint32_t shadowLightType(LightType type);
 
 }  // namespace sb
