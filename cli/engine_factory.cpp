@@ -150,6 +150,7 @@ ChannelImage frameChannels(const FrameResult& f) {
     img.add(channelName(LightChannel::Rays, i)) = f.lights[i].rays;
     if (!f.lights[i].denoised.empty()) img.add(channelName(LightChannel::Denoised, i)) = f.lights[i].denoised;
     if (!f.lights[i].shadowmap.empty()) img.add(channelName(LightChannel::Shadowmap, i)) = f.lights[i].shadowmap;
+    if (!f.lights[i].raytraced.empty()) img.add(channelName(LightChannel::Raytraced, i)) = f.lights[i].raytraced;
   }
   img.add(std::string(kCoverageChannel)) = f.coverage;
   img.add(std::string(kDepthChannel)) = f.depth;

@@ -2,6 +2,7 @@
 add_library(shadowbench_harness
   src/statistics.cpp
   src/regions.cpp
+  src/blend_seam.cpp
   src/image_metrics.cpp
   src/temporal_metrics.cpp
   src/lag.cpp

@@ -41,6 +41,7 @@ sb_compile_shader(denoise_comp denoise.comp)
 sb_compile_shader(shadow_map_vert shadow_map.vert)
 sb_compile_shader(shadow_map_frag shadow_map.frag)
 sb_compile_shader(shadow_map_comp shadow_map.comp)
+sb_compile_shader(hybrid_comp hybrid.comp)
 # One raygen source per phase, compiled once per light type (kLight* in sampling.h); the ray-query
 # variant's compute shader the same way.
 foreach(phase 1 2)

@@ -16,7 +16,7 @@ layout(std430, set = 0, binding = kBindTexels) readonly buffer TexelBlock { uint
 layout(push_constant) uniform PushBlock { PushConstants pc; };
 
 // The passes' buffers. Each is writable only in the pass that writes it (the shader defines
-// SB_WRITES_SHADOWS, SB_WRITES_DENOISED or SB_WRITES_SHADOWMAP before including this file) and readonly everywhere else:
+// SB_WRITES_SHADOWS, SB_WRITES_DENOISED, SB_WRITES_SHADOWMAP or SB_WRITES_HYBRID before including this file) and readonly everywhere else:
 // the vertex stage may not even declare a writable storage buffer without vertexPipelineStoresAndAtomics.
 // The TLAS is declared in shadow_common.glsl, since only the ray-tracing shaders enable its type.
 #ifdef SB_WRITES_SHADOWS
@@ -34,6 +34,11 @@ layout(push_constant) uniform PushBlock { PushConstants pc; };
 #else
 #define SB_SHADOWMAP_OUT readonly
 #endif
+#ifdef SB_WRITES_HYBRID
+#define SB_HYBRID_OUT
+#else
+#define SB_HYBRID_OUT readonly
+#endif
 layout(std430, set = 0, binding = kBindLights) readonly buffer LightBlock { ShadowLight lights[]; };
 layout(std430, set = 0, binding = kBindDepth) readonly buffer DepthBlock { float depth[]; };
 layout(std430, set = 0, binding = kBindNormal) readonly buffer NormalBlock { vec4 normals[]; };
@@ -50,4 +55,5 @@ layout(std430, set = 0, binding = kBindShadowMapLights) readonly buffer ShadowMa
 layout(std430, set = 0, binding = kBindShadowMapViews) readonly buffer ShadowMapViewBlock { ShadowMapView smViews[]; };
 layout(std430, set = 0, binding = kBindShadowAtlas) readonly buffer ShadowAtlasBlock { float shadowAtlas[]; };  // depth per texel
 layout(std430, set = 0, binding = kBindShadowMap) SB_SHADOWMAP_OUT buffer ShadowMapBlock { float shadowmap[]; };
+layout(std430, set = 0, binding = kBindHybrid) SB_HYBRID_OUT buffer HybridBlock { float hybrid[]; };
 #endif

@@ -25,9 +25,10 @@ std::string fmt(double v) {
 }
 
 // Renders one scenario over `seeds` seed offsets and returns, per gate name, the value it read.
+// `bands`: the healthy scenario, for a control (measured in its band, as the runner measures it).
 std::map<std::string, std::vector<double>> gateValues(const Scenario& s, const std::vector<GateSpec>& gates, RendererEngine& renderer,
                                                       ReferenceEngine& reference, uint32_t seeds, const CalibrationOptions& o,
-                                                      std::map<std::string, std::string>& keys) {
+                                                      std::map<std::string, std::string>& keys, const Scenario* bands = nullptr) {
   Scene scene = buildScene(s);
   std::map<std::string, std::vector<double>> out;
   std::map<std::string, double> seconds;
@@ -37,7 +38,9 @@ std::map<std::string, std::vector<double>> gateValues(const Scenario& s, const s
     shifted.seeds.offsets = {0};
     Deadline deadline{Clock::now(), s.timeLimitS};
     Measurements m = renderScenario(shifted, scene, renderer, reference, {s.frames, false, timingOnlyFrames(s, s.frames)}, deadline, seconds);
-    MetricMap metrics = measure(shifted, m, o.measure);
+    MeasureOptions measured = o.measure;
+    measured.bands = bands;
+    MetricMap metrics = measure(shifted, m, measured);
     for (const GateResult& r : evaluateGates(shifted, gates, metrics, passStats(m), std::nullopt)) {
       keys[r.name] = r.metric;
       if (r.value.value) out[r.name].push_back(*r.value.value);
@@ -155,7 +158,7 @@ ScenarioCalibration calibrateScenario(const Suite& suite, const Scenario& s, Ren
       std::string error;
       try {
         std::map<std::string, std::string> ignored;
-        values = gateValues(*c.scenario, bounded, renderer, reference, o.controlSeeds, o, ignored);
+        values = gateValues(*c.scenario, bounded, renderer, reference, o.controlSeeds, o, ignored, &s);
       } catch (const std::exception& e) {
         error = e.what();
       }

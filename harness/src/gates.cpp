@@ -108,7 +108,7 @@ std::vector<std::string> gateKeys(const Scenario& s, const GateSpec& g, const Me
     keys.push_back(costKey(g.metric, g.pass));
   } else {
     for (uint32_t l = 0; l < s.lights.size(); ++l)
-      if (g.light < 0 || static_cast<uint32_t>(g.light) == l) keys.push_back(metricKey(g.metric, g.buffer, g.region, l));
+      if (g.light < 0 || static_cast<uint32_t>(g.light) == l) keys.push_back(metricKey(g.metric, g.buffer, g.region, l, g.against));
   }
   return keys;
 }

@@ -1,5 +1,6 @@
 #include "shadowbench/harness/measure.h"
 
+#include "shadowbench/harness/blend_seam.h"
 #include "shadowbench/harness/counter_accounting.h"
 #include "shadowbench/harness/flip.h"
 #include "shadowbench/harness/frame_loop.h"
@@ -18,12 +19,6 @@ namespace sb {
 
 namespace {
 
-const std::vector<Region> kRegions = [] {
-  std::vector<Region> all;
-  for (const auto& e : regionNames()) all.push_back(e.value);
-  return all;
-}();
-
 std::string lightSuffix(uint32_t light) { return "/light" + std::to_string(light); }
 
 // The renderer's channel for a buffer, or null when it wrote none.
@@ -34,12 +29,25 @@ const std::vector<float>* bufferChannel(const ChannelImage& img, BufferName b, u
   return c ? img.find(channelName(*c, light)) : nullptr;
 }
 
-// The regions of this scenario: its reference's depths are NDC depths of its camera.
-RegionOptions regionOptions(const Scenario& s, const MeasureOptions& o) {
+// The regions of this scenario and light: its reference's depths are NDC depths of its camera, and the
+// blend regions are where MeasureOptions::bands (else the scenario itself) puts the light's band.
+RegionOptions regionOptions(const Scenario& s, const MeasureOptions& o, uint32_t light) {
   RegionOptions r = o.regions;
   r.nearZ = s.camera.nearZ;
   r.farZ = s.camera.farZ;
+  const ShadowMapSettings& sm = (o.bands ? *o.bands : s).renderer.shadowMaps;
+  if (sm.hybrid()) r.blend = RegionOptions::Band{sm.distanceOf(light), sm.distanceOf(light) + sm.blendWidthOf(light)};
   return r;
+}
+
+// Every region, less the blend regions where no band is measured: they would be empty, and their
+// metrics a column of nulls on every scenario without the hybrid.
+std::vector<Region> measuredRegions(const Scenario& s, const MeasureOptions& o) {
+  std::vector<Region> out;
+  const bool band = (o.bands ? *o.bands : s).renderer.shadowMaps.hybrid();
+  for (const auto& e : regionNames())
+    if (band || !isBlendRegion(e.value)) out.push_back(e.value);
+  return out;
 }
 
 // Averages per-frame values, or takes the largest for the metrics that are maxima by definition.
@@ -103,16 +111,21 @@ struct FlipReferenceCache {
 // The regions' masks, made again only when a frame's reference V, coverage or depth differ in their
 // bytes from the last one's.
 struct RegionMaskCache {
-  const std::vector<float> *v = nullptr, *coverage = nullptr, *depth = nullptr;
+  std::vector<Region> list;  // the regions measured, in the order of `masks`
+  RegionOptions options;
+  const std::vector<float> *v = nullptr, *coverage = nullptr, *depth = nullptr, *rendered = nullptr;
   std::vector<RegionMask> masks;
 
-  const std::vector<RegionMask>& of(const std::vector<float>& refV, const ChannelImage& ref, const Scenario& s, const RegionOptions& o) {
+  // `frame`: the rendered frame the masks are for, whose own depth bounds the blend regions too.
+  const std::vector<RegionMask>& of(const std::vector<float>& refV, const ChannelImage& ref, const Scenario& s, const ChannelImage& frame) {
     const std::vector<float>& c = ref.at(kCoverageChannel);
     const std::vector<float>& d = ref.at(kDepthChannel);
-    if (!v || !sameBytes(*v, refV) || !sameBytes(*coverage, c) || !sameBytes(*depth, d)) {
+    const std::vector<float>* r = options.blend ? frame.find(kDepthChannel) : nullptr;
+    const bool sameRendered = r == rendered || (r && rendered && sameBytes(*r, *rendered));
+    if (!v || !sameBytes(*v, refV) || !sameBytes(*coverage, c) || !sameBytes(*depth, d) || !sameRendered) {
       masks.clear();
-      for (Region region : kRegions) masks.push_back(regionMask(region, refV, c, d, s.width, s.height, o));
-      v = &refV, coverage = &c, depth = &d;
+      for (Region region : list) masks.push_back(regionMask(region, refV, c, d, s.width, s.height, options, r));
+      v = &refV, coverage = &c, depth = &d, rendered = r;
     }
     return masks;
   }
@@ -131,7 +144,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     FlipReferenceCache& flipReference = derived[light].flip;
     RegionMaskCache& regions = derived[light].regions;
-    for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised, BufferName::Shadowmap}) {
+    for (BufferName buffer : {BufferName::Visibility, BufferName::Denoised, BufferName::Shadowmap, BufferName::Raytraced}) {
       const bool ppd = buffer == BufferName::Visibility && wants(o, {"flip_ppd"});
       if (!wants(o, isImageMetric, buffer) && !ppd) continue;
       const bool flip = wants(o, isFlipMetric, buffer) || ppd;
@@ -148,9 +161,9 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
         // FLIP's error map is one per frame; the regions only choose which pixels are pooled.
         std::vector<float> flipMap;
         if (flip) flipMap = flipErrorMap(flipReference.of(*refV, s.width, s.height, o.flip), greyFromLinear(*test, s.width, s.height));
-        const std::vector<RegionMask>& masks = regions.of(*refV, ref.buffers, s, regionOptions(s, o));
-        for (size_t r = 0; r < std::size(kRegions); ++r) {
-          const Region region = kRegions[r];
+        const std::vector<RegionMask>& masks = regions.of(*refV, ref.buffers, s, m.frames[k].buffers);
+        for (size_t r = 0; r < regions.list.size(); ++r) {
+          const Region region = regions.list[r];
           const RegionMask& mask = masks[r];
           for (auto& [name, value] : imageMetrics(*test, *refV, mask, s.width, s.height, o.image))
             perFrame[metricKey(name, buffer, region, light)].push_back(value);
@@ -163,9 +176,9 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
       }
       if (!wrote) {
         if (buffer != BufferName::Visibility) continue;
-        for (Region region : kRegions)
+        for (Region region : regions.list)
           for (const MetricInfo& info : metricCatalogue())
-            if (info.kind == MetricKind::Image)
+            if (info.kind == MetricKind::Image && info.perRegion)
               out[metricKey(info.name, buffer, region, light)] = MetricValue::none("the renderer or the reference wrote no visibility for this light");
         continue;
       }
@@ -174,6 +187,96 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
         accumulate(out, key, values, info && info->aggregation == Aggregation::MaxOverFrames);
       }
     }
+  }
+}
+
+// Which renderer buffers are compared with which, beside the reference: the hybrid's three (the blend
+// against each technique, and the techniques against each other) and whatever a gate asks `against`.
+std::vector<std::pair<BufferName, BufferName>> againstPairs(const Scenario& s, const MeasureOptions& o) {
+  std::vector<std::pair<BufferName, BufferName>> pairs;
+  auto add = [&](BufferName b, BufferName a) {
+    if (std::find(pairs.begin(), pairs.end(), std::pair{b, a}) != pairs.end()) return;
+    const std::string token = "/" + std::string(toString(b)) + "-against-" + std::string(toString(a)) + "/";
+    if (o.only && std::none_of(o.only->begin(), o.only->end(), [&](const std::string& k) { return k.find(token) != std::string::npos; }))
+      return;
+    pairs.emplace_back(b, a);
+  };
+  if (s.renderer.shadowMaps.enabled && s.renderer.shadowMaps.hybrid()) {
+    add(BufferName::Visibility, BufferName::Raytraced);
+    add(BufferName::Visibility, BufferName::Shadowmap);
+    add(BufferName::Shadowmap, BufferName::Raytraced);
+  }
+  for (const GateSpec& g : s.gates)
+    if (g.against) add(g.buffer, *g.against);
+  return pairs;
+}
+
+// Image metrics of one renderer buffer against another, in the reference's regions, at the frames with
+// a reference; FLIP stays a comparison with the reference.
+void againstMetrics(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived,
+                    MetricMap& out) {
+  const auto pairs = againstPairs(s, o);
+  for (uint32_t light = 0; light < s.lights.size() && !pairs.empty(); ++light) {
+    RegionMaskCache& regions = derived[light].regions;
+    for (const auto& [buffer, against] : pairs) {
+      std::map<std::string, std::vector<MetricValue>> perFrame;
+      std::optional<std::string> missing;
+      for (const auto& [k, ref] : m.references) {
+        if (k >= m.frames.size()) continue;
+        const std::vector<float>* test = bufferChannel(m.frames[k].buffers, buffer, light);
+        const std::vector<float>* other = bufferChannel(m.frames[k].buffers, against, light);
+        const std::vector<float>* refV = ref.buffers.find(channelName(LightChannel::Visibility, light));
+        if (!test || !other || !refV) {
+          missing = std::string("frame ") + std::to_string(k) + " has no " + std::string(toString(!test ? buffer : !other ? against : BufferName::Visibility)) +
+                    (refV ? "" : " in its reference") + " for this light";
+          break;
+        }
+        const std::vector<RegionMask>& masks = regions.of(*refV, ref.buffers, s, m.frames[k].buffers);
+        for (size_t r = 0; r < regions.list.size(); ++r)
+          for (auto& [name, value] : imageMetrics(*test, *other, masks[r], s.width, s.height, o.image))
+            perFrame[metricKey(name, buffer, regions.list[r], light, against)].push_back(value);
+      }
+      if (missing) {
+        for (Region region : regions.list)
+          for (const MetricInfo& info : metricCatalogue())
+            if (info.kind == MetricKind::Image && info.perRegion && !isFlipMetric(info.name))
+              out[metricKey(info.name, buffer, region, light, against)] = MetricValue::none(*missing);
+        continue;
+      }
+      for (auto& [key, values] : perFrame) {
+        const MetricInfo* info = findMetric(key.substr(0, key.find('/')));
+        accumulate(out, key, values, info && info->aggregation == Aggregation::MaxOverFrames);
+      }
+    }
+  }
+}
+
+// The hybrid's seam: how abruptly `visibility` goes from the rays' V to the maps' across the band.
+void blendSeams(const Scenario& s, const Measurements& m, const MeasureOptions& o, std::vector<ReferenceDerived>& derived, MetricMap& out) {
+  if (!wants(o, {"blend_seam"})) return;
+  for (uint32_t light = 0; light < s.lights.size(); ++light) {
+    const std::optional<RegionOptions::Band>& band = derived[light].regions.options.blend;
+    if (!band) continue;
+    BlendProfile profile(*band);
+    std::optional<std::string> missing;
+    for (const auto& [k, ref] : m.references) {
+      if (k >= m.frames.size()) continue;
+      const ChannelImage& f = m.frames[k].buffers;
+      const std::vector<float>* hybrid = bufferChannel(f, BufferName::Visibility, light);
+      const std::vector<float>* rays = bufferChannel(f, BufferName::Raytraced, light);
+      const std::vector<float>* maps = bufferChannel(f, BufferName::Shadowmap, light);
+      if (!hybrid || !rays || !maps) {
+        missing = "frame " + std::to_string(k) + " has no " + (!hybrid ? "visibility" : !rays ? "raytraced" : "shadowmap") +
+                  " buffer for this light: the band's profile needs the hybrid and both techniques";
+        break;
+      }
+      // Binned by the renderer's own depth where it wrote one: the weights are the renderer's.
+      const std::vector<float>* depth = f.find(kDepthChannel);
+      const std::vector<float>* coverage = f.find(kCoverageChannel);
+      if (!depth || !coverage) depth = &ref.buffers.at(kDepthChannel), coverage = &ref.buffers.at(kCoverageChannel);
+      profile.add(*hybrid, *rays, *maps, *coverage, viewDepths(*depth, derived[light].regions.options));
+    }
+    out[metricKey("blend_seam", BufferName::Visibility, Region::All, light)] = missing ? MetricValue::none(*missing) : profile.seam();
   }
 }
 
@@ -201,7 +304,7 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     if (!still || !refV || frames < m.frames.size()) {
       MetricValue why = MetricValue::none(!still ? "the view changes: frames cannot be averaged"
                                                  : "a frame or the reference has no visibility for this light");
-      for (Region region : kRegions)
+      for (Region region : derived[light].regions.list)
         for (const char* name : {"rmse", "mean_abs_error", "max_abs_error", "flip_mean"})
           out[metricKey(name, BufferName::Accumulated, region, light)] = why;
       continue;
@@ -210,9 +313,9 @@ void accumulatedMetrics(const Scenario& s, const Measurements& m, const MeasureO
     for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / static_cast<double>(frames));
     std::vector<float> flipMap;
     if (flip) flipMap = flipErrorMap(derived[light].flip.of(*refV, s.width, s.height, o.flip), greyFromLinear(mean, s.width, s.height));
-    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, ref.buffers, s, regionOptions(s, o));
-    for (size_t r = 0; r < std::size(kRegions); ++r) {
-      const Region region = kRegions[r];
+    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, ref.buffers, s, m.frames.front().buffers);
+    for (size_t r = 0; r < derived[light].regions.list.size(); ++r) {
+      const Region region = derived[light].regions.list[r];
       const RegionMask& mask = masks[r];
       for (auto& [name, value] : imageMetrics(mean, *refV, mask, s.width, s.height, o.image))
         out[metricKey(name, BufferName::Accumulated, region, light)] = value;
@@ -242,7 +345,7 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
     std::vector<std::vector<float>> refFrames;
     for (const auto& [k, r] : m.references)
       if (const auto* c = r.buffers.find(channelName(LightChannel::Visibility, light))) refFrames.push_back(*c);
-    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, first.buffers, s, regionOptions(s, o));
+    const std::vector<RegionMask>& masks = derived[light].regions.of(*refV, first.buffers, s, m.frames.front().buffers);
     for (BufferName buffer : kTemporalBuffers) {
       if (!wants(o, isTemporalStat, buffer)) continue;
       std::vector<std::vector<float>> frames;
@@ -250,8 +353,8 @@ void temporal(const Scenario& s, const Measurements& m, const MeasureOptions& o,
         if (const auto* c = bufferChannel(f.buffers, buffer, light)) frames.push_back(*c);
       }
       if (buffer != BufferName::Visibility && frames.size() < m.frames.size()) continue;  // not written this run
-      for (size_t r = 0; r < std::size(kRegions); ++r) {
-        const Region region = kRegions[r];
+      for (size_t r = 0; r < derived[light].regions.list.size(); ++r) {
+        const Region region = derived[light].regions.list[r];
         const RegionMask& mask = masks[r];
         TemporalStats renderer = temporalStats(frames, mask);
         TemporalStats reference;
@@ -472,8 +575,9 @@ void determinism(const Measurements& m, MetricMap& out) {
 
 }  // namespace
 
-std::string metricKey(std::string_view metric, BufferName buffer, Region region, uint32_t light) {
-  return std::string(metric) + "/" + std::string(toString(buffer)) + "/" + std::string(toString(region)) + lightSuffix(light);
+std::string metricKey(std::string_view metric, BufferName buffer, Region region, uint32_t light, std::optional<BufferName> against) {
+  return std::string(metric) + "/" + std::string(toString(buffer)) + (against ? "-against-" + std::string(toString(*against)) : "") + "/" +
+         std::string(toString(region)) + lightSuffix(light);
 }
 
 std::string costKey(std::string_view metric, std::string_view pass) {
@@ -493,8 +597,14 @@ std::map<std::string, PassStats> passStats(const Measurements& m) {
 MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions& o) {
   MetricMap out;
   std::vector<ReferenceDerived> derived(s.lights.size());
+  for (uint32_t light = 0; light < s.lights.size(); ++light) {
+    derived[light].regions.list = measuredRegions(s, o);
+    derived[light].regions.options = regionOptions(s, o, light);
+  }
   imageMetricsAllRegions(s, m, o, derived, out);
   accumulatedMetrics(s, m, o, derived, out);
+  againstMetrics(s, m, o, derived, out);
+  blendSeams(s, m, o, derived, out);
   temporal(s, m, o, derived, out);
   lag(s, m, o, out);
   reprojected(s, m, o, out);

@@ -9,14 +9,8 @@ namespace {
 
 // Pixels next to a depth discontinuity: a neighbour (4-connected) whose depth differs by more than
 // the relative threshold, or a covered pixel next to background.
-std::vector<uint8_t> depthEdges(const std::vector<float>& coverage, const std::vector<float>& ndcOrDistance, uint32_t w,
-                                uint32_t h, const RegionOptions& o) {
-  std::vector<float> depth = ndcOrDistance;
-  if (o.farZ > o.nearZ && o.nearZ > 0.0f) {
-    // perspectiveRH_ZO's d = f (z - n) / (z (f - n)), solved for z.
-    const double n = o.nearZ, f = o.farZ;
-    for (float& d : depth) d = static_cast<float>(f * n / std::max(f - d * (f - n), 1e-12));
-  }
+std::vector<uint8_t> depthEdges(const std::vector<float>& coverage, const std::vector<float>& depth, uint32_t w, uint32_t h,
+                                const RegionOptions& o) {
   const float relative = o.depthEdgeRelative;
   std::vector<uint8_t> edge(static_cast<size_t>(w) * h, 0);
   auto idx = [w](uint32_t x, uint32_t y) { return static_cast<size_t>(y) * w + x; };
@@ -59,10 +53,31 @@ size_t coveredPixels(const std::vector<float>& coverage) {
   return static_cast<size_t>(std::count_if(coverage.begin(), coverage.end(), covered));
 }
 
+std::vector<float> viewDepths(const std::vector<float>& ndcOrDistance, const RegionOptions& o) {
+  std::vector<float> depth = ndcOrDistance;
+  if (o.farZ > o.nearZ && o.nearZ > 0.0f) {
+    // perspectiveRH_ZO's d = f (z - n) / (z (f - n)), solved for z.
+    const double n = o.nearZ, f = o.farZ;
+    for (float& d : depth) d = static_cast<float>(f * n / std::max(f - d * (f - n), 1e-12));
+  }
+  return depth;
+}
+
+bool isBlendRegion(Region r) { return r == Region::BeforeBlend || r == Region::Blend || r == Region::AfterBlend; }
+
 RegionMask regionMask(Region region, const std::vector<float>& v, const std::vector<float>& coverage,
-                      const std::vector<float>& depth, uint32_t w, uint32_t h, const RegionOptions& o) {
+                      const std::vector<float>& ndcOrDistance, uint32_t w, uint32_t h, const RegionOptions& o,
+                      const std::vector<float>* rendered) {
   RegionMask m;
   m.inside.assign(static_cast<size_t>(w) * h, 0);
+  if (isBlendRegion(region) && !o.blend) return m;  // no hybrid, no band: empty, so its metrics are null
+  std::vector<float> depth;
+  if (region == Region::DepthEdge || isBlendRegion(region)) depth = viewDepths(ndcOrDistance, o);
+  // Where the renderer's surface and the reference's lie on two sides of a band's end (a thin caster
+  // one of them sees and the other misses), the pixel is in no blend region: each is nearer than the
+  // other's, so neither depth alone says which technique the hybrid gave it.
+  std::vector<float> other;
+  if (isBlendRegion(region)) other = rendered && rendered->size() == depth.size() ? viewDepths(*rendered, o) : depth;
   std::vector<uint8_t> band;
   if (region == Region::DepthEdge) band = dilate(depthEdges(coverage, depth, w, h, o), w, h, o.depthEdgeBand);
   for (size_t i = 0; i < m.inside.size(); ++i) {
@@ -74,6 +89,10 @@ RegionMask regionMask(Region region, const std::vector<float>& v, const std::vec
       case Region::Umbra: in = v[i] <= 0.0f; break;
       case Region::Penumbra: in = v[i] > 0.0f && v[i] < 1.0f; break;
       case Region::DepthEdge: in = band[i] != 0; break;
+      // As hybrid.comp weighs them: the rays' alone up to the band, the maps' alone from its far end.
+      case Region::BeforeBlend: in = std::max(depth[i], other[i]) <= o.blend->from; break;
+      case Region::Blend: in = std::min(depth[i], other[i]) > o.blend->from && std::max(depth[i], other[i]) < o.blend->to; break;
+      case Region::AfterBlend: in = std::min(depth[i], other[i]) >= o.blend->to; break;
     }
     m.inside[i] = in ? 1 : 0;
     m.count += in ? 1 : 0;

@@ -50,6 +50,7 @@ ControlResult runControl(const Scenario& s, const ControlSpec& c, const Baseline
     MeasureOptions measured = o.measure;
     const std::vector<std::string> keys = gateMetricKeys(patched, gates);
     measured.only.emplace(keys.begin(), keys.end());
+    measured.bands = &s;  // the blend regions where the healthy scenario puts its band
     // Like the scenario itself, an undecided control is rerun with twice the frames, as often as
     // the scenario may be: a noisy machine must not turn a working cost gate into "inconclusive".
     uint32_t frames = patched.frames;

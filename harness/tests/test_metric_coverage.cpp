@@ -22,6 +22,8 @@ RenderedFrame renderedFrame(uint32_t k) {
   for (uint32_t i = 0; i < v.size(); ++i) v[i] = std::min(1.0f, static_cast<float>(i % kSide) / 16.0f + 0.01f * (k % 2));
   f.buffers.add(channelName(LightChannel::Visibility, 0)) = v;
   f.buffers.add(channelName(LightChannel::Denoised, 0)) = v;
+  f.buffers.add(channelName(LightChannel::Shadowmap, 0)) = v;
+  f.buffers.add(channelName(LightChannel::Raytraced, 0)) = v;
   f.buffers.add(channelName(LightChannel::Rays, 0), 1.0f);
   f.buffers.add(channelName(VectorChannel::Motion, 0), 0.0f);
   f.buffers.add(channelName(VectorChannel::Motion, 1), 0.0f);
@@ -66,9 +68,15 @@ std::set<std::string> measuredNames(const Scenario& s) {
   return names;
 }
 
-Scenario scenario(bool moving) {
+// `hybrid`: shadow maps blended from 10 m over 20 m, which the fixture's two depths straddle.
+Scenario scenario(bool moving, bool hybrid = false) {
   Scenario s;
-  s.name = moving ? "moving" : "still";
+  s.name = moving ? "moving" : hybrid ? "hybrid" : "still";
+  if (hybrid) {
+    s.renderer.shadowMaps.enabled = true;
+    s.renderer.shadowMaps.rayTracedDistance = {10.0f};
+    s.renderer.shadowMaps.blendWidth = {20.0f};
+  }
   s.width = s.height = kSide;
   s.frames = 4;
   s.lights.resize(1);
@@ -83,8 +91,8 @@ Scenario scenario(bool moving) {
 }
 
 TEST(MetricCoverage, MeasureWritesOnlyCataloguedMetrics) {
-  for (bool moving : {false, true}) {
-    for (const std::string& name : measuredNames(scenario(moving)))
+  for (const Scenario& s : {scenario(false), scenario(true), scenario(false, true)}) {
+    for (const std::string& name : measuredNames(s))
       EXPECT_NE(findMetric(name), nullptr) << "measure() writes \"" << name << "\", which the catalogue does not list";
   }
 }
@@ -92,6 +100,7 @@ TEST(MetricCoverage, MeasureWritesOnlyCataloguedMetrics) {
 TEST(MetricCoverage, EveryCataloguedMetricIsMeasured) {
   std::set<std::string> measured = measuredNames(scenario(false));
   measured.merge(measuredNames(scenario(true)));
+  measured.merge(measuredNames(scenario(false, true)));
   for (const MetricInfo& info : metricCatalogue())
     EXPECT_TRUE(measured.count(std::string(info.name))) << "the catalogue lists \"" << info.name << "\", which measure() never writes";
 }
@@ -99,8 +108,7 @@ TEST(MetricCoverage, EveryCataloguedMetricIsMeasured) {
 // A control measures only what its gates read (MeasureOptions::only): each key alone must come out
 // as the full measure() gives it, value and note, or a control would judge another number.
 TEST(MetricCoverage, EveryKeyMeasuredAloneHasItsFullValue) {
-  for (bool moving : {false, true}) {
-    const Scenario s = scenario(moving);
+  for (const Scenario& s : {scenario(false), scenario(true), scenario(false, true)}) {
     const Measurements m = measurements(s);
     const MetricMap full = measure(s, m);
     for (const auto& [key, value] : full) {

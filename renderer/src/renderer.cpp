@@ -216,6 +216,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
   } const shadow{produced("position"), produced("counters"), produced("visibility"), produced("hitT"), produced("rays")};
   const vk::Buffer* denoisedBuffer = produced("denoised");  // only where the denoise pass ran, which needs a trace
   const vk::Buffer* shadowMapBuffer = produced("shadowmap");  // only where the shadow_maps pass ran
+  const vk::Buffer* hybridBuffer = produced("hybrid");        // only where the hybrid pass ran, which needs a trace
   std::vector<const vk::Buffer*> fetched = {depthBuffer, normalBuffer, motionBuffer};
   if (traced) {
     for (const vk::Buffer* b : {shadow.position, shadow.counters, shadow.visibility, shadow.hitT, shadow.rays}) {
@@ -223,6 +224,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
       fetched.push_back(b);
     }
     if (denoisedBuffer) fetched.push_back(denoisedBuffer);
+    if (hybridBuffer) fetched.push_back(hybridBuffer);
   }
   if (shadowMapBuffer) fetched.push_back(shadowMapBuffer);
   readback.fetch(device, fetched);
@@ -276,6 +278,13 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
     if (shadowMapBuffer) {
       const float* m = readback.view<float>(*shadowMapBuffer) + i * n;
       lb.shadowmap.assign(m, m + n);
+    }
+    if (traced && hybridBuffer) {
+      const float* b = readback.view<float>(*hybridBuffer) + i * n;
+      lb.raytraced = std::move(lb.visibility);
+      lb.visibility.assign(b, b + n);
+    } else if (s.renderer.shadowMaps.enabled && s.renderer.shadowMaps.hybrid()) {
+      lb.raytraced = lb.visibility;  // nothing traced: both zero, as the blend of zeros is
     }
     out.lights.push_back(std::move(lb));
     out.counters.raysTraced += c.raysTraced;

@@ -16,6 +16,7 @@ add_executable(renderer_tests
   test_settings.cpp
   test_shadow_map_views.cpp
   test_shadow_maps.cpp
+  test_hybrid.cpp
 )
 target_link_libraries(renderer_tests PRIVATE shadowbench::renderer GTest::gtest_main)
 target_include_directories(renderer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src ${SHADOWBENCH_SOURCE_DIR}/shaders)

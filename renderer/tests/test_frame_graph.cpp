@@ -35,7 +35,7 @@ TEST(FrameGraph, EveryInputIsProducedEarlier) {
     }
   }
   // What the renderer reads back into FrameResult.
-  for (const char* name : {"depth", "normal", "motion", "position", "visibility", "hitT", "rays", "counters", "denoised"}) {
+  for (const char* name : {"depth", "normal", "motion", "position", "visibility", "hitT", "rays", "counters", "denoised", "shadowmap", "hybrid"}) {
     EXPECT_TRUE(produced.count(name)) << name;
   }
 }

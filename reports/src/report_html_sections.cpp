@@ -131,22 +131,38 @@ std::string shadowMapBlock(const ScenarioResult& r) {
   if (const std::string* d = imageOf(r, "shadowmap_difference")) s += figure(*d, "|shadow maps − reference|, grey, 0 black to 1 white");
   s += "</div>\n";
   // Per-frame rays are noisy at one ray a pixel; their mean over a still view's frames (accumulated)
-  // is the rays' own error without the noise, where the scenario has it.
-  std::vector<std::pair<std::string, std::string>> columns = {{"visibility", "ray traced, per frame"}};
-  if (r.metrics.count("rmse/accumulated/all/light0")) columns.push_back({"accumulated", "ray traced, mean of the frames"});
+  // is the rays' own error without the noise, where the scenario has it. With the hybrid, visibility is
+  // the blend and the rays have their own buffer.
+  const bool hybrid = r.metrics.count("rmse/raytraced/all/light0") > 0;
+  std::vector<std::pair<std::string, std::string>> columns;
+  if (hybrid) columns = {{"visibility", "hybrid, per frame"}, {"raytraced", "ray traced, per frame"}};
+  else columns = {{"visibility", "ray traced, per frame"}};
+  if (r.metrics.count("rmse/accumulated/all/light0")) columns.push_back({"accumulated", hybrid ? "hybrid, mean of the frames" : "ray traced, mean of the frames"});
   columns.push_back({"shadowmap", "shadow maps"});
+  std::vector<std::string> regions = {"all", "lit", "umbra", "penumbra", "depth_edge"};
+  if (hybrid) regions.insert(regions.end(), {"before_blend", "blend", "after_blend"});
   std::string head = "<tr><th>region</th>";
   for (const auto& [buffer, label] : columns) head += "<th>RMSE: " + esc(label) + "</th>";
+  if (hybrid) head += "<th>hybrid against the rays</th><th>hybrid against the maps</th>";
   s += "<table class=\"compare\"><thead>" + head + "</tr></thead><tbody>\n";
-  for (const char* region : {"all", "lit", "umbra", "penumbra", "depth_edge"}) {
-    s += "<tr><td>" + std::string(region) + "</td>";
-    for (const auto& [buffer, label] : columns) {
-      auto it = r.metrics.find("rmse/" + buffer + "/" + region + "/light0");
-      s += "<td class=\"num\">" + (it == r.metrics.end() ? std::string("—") : value(it->second)) + "</td>";
-    }
+  auto cell = [&](const std::string& key) {
+    auto it = r.metrics.find(key);
+    return "<td class=\"num\">" + (it == r.metrics.end() ? std::string("—") : value(it->second)) + "</td>";
+  };
+  for (const std::string& region : regions) {
+    s += "<tr><td>" + region + "</td>";
+    for (const auto& [buffer, label] : columns) s += cell("rmse/" + buffer + "/" + region + "/light0");
+    if (hybrid) s += cell("rmse/visibility-against-raytraced/" + region + "/light0") + cell("rmse/visibility-against-shadowmap/" + region + "/light0");
     s += "</tr>\n";
   }
-  return s + "</tbody></table>\n<p class=\"note\">Pass costs on lavapipe are a software raster against a software BVH: they say "
+  s += "</tbody></table>\n";
+  if (hybrid) {
+    auto seam = r.metrics.find("blend_seam/visibility/all/light0");
+    s += "<p class=\"note\">The hybrid: the rays' visibility before the blend band, the maps' beyond it. blend_seam, the largest change of "
+         "the maps' share between neighbouring eighths of the band (1/8 for a linear blend, 1 for a switch at one depth): " +
+         (seam == r.metrics.end() ? std::string("—") : value(seam->second)) + ".</p>\n";
+  }
+  return s + "<p class=\"note\">Pass costs on lavapipe are a software raster against a software BVH: they say "
              "nothing about either technique's cost on a GPU.</p>\n";
 }
 

@@ -90,6 +90,27 @@ TEST(ReportHtml, ShadowMapsSideBySideWithTheRaysPerRegion) {
   EXPECT_NE(h.find("<th>RMSE: shadow maps</th>"), std::string::npos);
 }
 
+// With the hybrid, visibility is the blend: the rays get their own column, the band's regions their
+// rows, and the hybrid is compared with each technique.
+TEST(ReportHtml, TheHybridBesideBothTechniquesInTheBandsRegions) {
+  std::vector<ScenarioResult> results = sampleResults();
+  ScenarioResult& r = results[0];
+  r.images["shadowmap"] = "smoke/jitter-flicker/shadowmap.png";
+  r.metrics["rmse/raytraced/all/light0"] = MetricValue::of(0.2);
+  r.metrics["rmse/visibility/before_blend/light0"] = MetricValue::of(0.21);
+  r.metrics["rmse/raytraced/before_blend/light0"] = MetricValue::of(0.21);
+  r.metrics["rmse/shadowmap/before_blend/light0"] = MetricValue::of(0.35);
+  r.metrics["rmse/visibility-against-raytraced/before_blend/light0"] = MetricValue::of(0.0);
+  r.metrics["rmse/visibility-against-shadowmap/before_blend/light0"] = MetricValue::of(0.13);
+  r.metrics["blend_seam/visibility/all/light0"] = MetricValue::of(0.142);
+  std::string h = html(results);
+  EXPECT_NE(h.find("<th>RMSE: hybrid, per frame</th><th>RMSE: ray traced, per frame</th>"), std::string::npos);
+  EXPECT_NE(h.find("<tr><td>before_blend</td><td class=\"num\">0.21</td><td class=\"num\">0.21</td><td class=\"num\">0.35</td>"
+                   "<td class=\"num\">0</td><td class=\"num\">0.13</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(h.find("between neighbouring eighths of the band (1/8 for a linear blend, 1 for a switch at one depth): 0.142"), std::string::npos);
+}
+
 TEST(ReportHtml, CurvesRenderAsLineChartsOnlyWhereAScenarioHasThem) {
   std::string h = html();
   EXPECT_EQ(count(h, "<svg class=\"curve\""), 1u);

@@ -111,6 +111,14 @@ Json geometryJson(const GeometrySpec& g) {
   return j;
 }
 
+// As the suite writes it: one value for every light as a number, one per light as an array.
+Json perLight(const std::vector<float>& v) {
+  if (v.size() == 1) return v[0];
+  Json a = Json::array();
+  for (float x : v) a.push_back(x);
+  return a;
+}
+
 Json rendererJson(const RendererSettings& r) {
   Json delay = Json::object();
   for (const auto& [pass, ms] : r.debug.delayMs) delay[pass] = ms;
@@ -128,7 +136,8 @@ Json rendererJson(const RendererSettings& r) {
                            {"resolution", r.shadowMaps.resolution}, {"split_lambda", r.shadowMaps.splitLambda},
                            {"max_distance", r.shadowMaps.maxDistance}, {"stabilize", r.shadowMaps.stabilize},
                            {"depth_bias", r.shadowMaps.depthBias}, {"slope_bias", r.shadowMaps.slopeBias},
-                           {"ray_traced_distance", r.shadowMaps.rayTracedDistance}}},
+                           {"ray_traced_distance", perLight(r.shadowMaps.rayTracedDistance)},
+                           {"blend_width", perLight(r.shadowMaps.blendWidth)}}},
       {"debug", Json{{"alpha_test", r.debug.alphaTest}, {"translucent_layer_weight", r.debug.translucentLayerWeight},
                      {"adaptive_phase2_never", r.debug.adaptivePhase2Never}, {"light_size_scale", r.debug.lightSizeScale},
                      {"cone_scale", r.debug.coneScale}, {"range_scale", r.debug.rangeScale},
@@ -180,6 +189,7 @@ nlohmann::ordered_json toJson(const Scenario& s) {
     if (!g.pass.empty()) gj["pass"] = g.pass;
     gj["buffer"] = std::string(toString(g.buffer));
     if (g.versus) gj["versus"] = std::string(toString(*g.versus));
+    if (g.against) gj["against"] = std::string(toString(*g.against));
     gj["region"] = std::string(toString(g.region));
     gj["light"] = g.light;
     gj["comparison"] = std::string(toString(g.comparison));

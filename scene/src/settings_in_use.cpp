@@ -29,12 +29,19 @@ struct Refuse {
   }
 };
 
-// The hybrid is not there yet, wherever it is written; the rest matter only with the pass on.
-void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& m, const ShadowMapSettings& s) {
+// Everything but `enabled` matters only with the pass on; the band only with a distance; the hybrid
+// blends the raw rays, so a denoised buffer beside it would be the rays' alone (refused until the
+// denoiser feeds the blend).
+void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& n, const RendererSettings& rs) {
+  const ShadowMapSettings& s = rs.shadowMaps;
   const ShadowMapSettings def;
-  if (s.rayTracedDistance != def.rayTracedDistance)
-    r.error(m.child("ray_traced_distance"), "the hybrid (ray traced up to a distance, shadow mapped beyond) is not implemented yet: "
-                                            "shadow maps are rendered beside the ray-traced shadows, into the shadowmap buffer, so it must be 0");
+  const Node m = n.child("shadow_maps");
+  if (s.hybrid() && rs.denoiser.enabled)
+    r.error(m.child("ray_traced_distance"), "the hybrid with the denoiser is not implemented yet: the blend takes the rays' raw visibility, "
+                                            "so the denoised buffer would not be the hybrid's (" +
+                                                switchState(n.child("denoiser"), "enabled", "renderer.denoiser.enabled", true) + ")");
+  if (!s.hybrid() && !s.blendWidth.empty())
+    refuse(m.child("blend_width"), "has no effect without the hybrid: give renderer.shadow_maps.ray_traced_distance, where the band starts");
   if (s.enabled) return;
   const std::string why = "has no effect with shadow maps off (" + switchState(m, "enabled", "renderer.shadow_maps.enabled", false) + ")";
   if (s.cascades != def.cascades) refuse(m.child("cascades"), why);
@@ -44,6 +51,7 @@ void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& m, const Shad
   if (s.stabilize != def.stabilize) refuse(m.child("stabilize"), why);
   if (s.depthBias != def.depthBias) refuse(m.child("depth_bias"), why);
   if (s.slopeBias != def.slopeBias) refuse(m.child("slope_bias"), why);
+  if (s.hybrid()) refuse(m.child("ray_traced_distance"), why);
 }
 
 void refuseAdaptive(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
@@ -130,6 +138,8 @@ std::optional<std::string> untimedBy(const Node& renderer, const RendererSetting
   if (*p == Pass::ShadowMaps && !rs.shadowMaps.enabled)
     return "the shadow_maps pass runs only with shadow maps, and " +
            switchState(renderer.child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
+  if (*p == Pass::Hybrid && !(rs.shadowMaps.enabled && rs.shadowMaps.hybrid()))
+    return std::string("the hybrid pass runs only with the hybrid, renderer.shadow_maps.ray_traced_distance with shadow maps on");
   if (*p == Pass::Denoise && !rs.denoiser.enabled)
     return "the denoise pass runs only with the denoiser, and " +
            switchState(renderer.child("denoiser"), "enabled", "renderer.denoiser.enabled", false);
@@ -152,7 +162,7 @@ void refuseDelays(const Refuse& refuse, const Node& n, const RendererSettings& r
 
 void refuseUnusedRendererSettings(Reader& r, const Node& n, const RendererSettings& rs, const std::string& top) {
   const Refuse refuse{r, top};
-  refuseShadowMaps(r, refuse, n.child("shadow_maps"), rs.shadowMaps);
+  refuseShadowMaps(r, refuse, n, rs);
   refuseAdaptive(refuse, n, rs);
   refuseDenoiser(refuse, n, rs.denoiser);
   refuseDelays(refuse, n, rs);
@@ -185,6 +195,13 @@ void refuseDebugSettingsWithoutEffect(Reader& r, const Node& renderer, const Ren
     if (rs.shadowMaps.maxDistance != def.maxDistance) r.error(m.child("max_distance"), why);
     if (rs.shadowMaps.stabilize != def.stabilize) r.error(m.child("stabilize"), why);
   }
+  // Per-light values: one for every light or one per light.
+  for (const char* key : {"ray_traced_distance", "blend_width"}) {
+    const std::vector<float>& v = std::string_view(key) == "blend_width" ? rs.shadowMaps.blendWidth : rs.shadowMaps.rayTracedDistance;
+    if (v.size() > 1 && v.size() != lights.size())
+      r.error(renderer.child("shadow_maps").child(key), "expected one number for every light or an array with one per light (" +
+                                                            std::to_string(lights.size()) + "), got " + std::to_string(v.size()) + " values");
+  }
   if (rs.debug.rangeScale != 1.0f && !any([](LightType t) { return t != LightType::Directional; }))
     r.error(debug.child("range_scale"), "has no effect: every light of this scenario is directional, with no range to scale");
 }
@@ -196,6 +213,10 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
       if (sc.renderer.shadowMaps.enabled) return std::nullopt;
       return "only the shadow_maps pass writes the shadowmap buffer, and " +
              switchState(s.child("renderer").child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
+    case BufferName::Raytraced:
+      if (sc.renderer.shadowMaps.enabled && sc.renderer.shadowMaps.hybrid()) return std::nullopt;
+      return std::string("the raytraced buffer is the rays' own visibility beside the hybrid's, and this scenario has no hybrid "
+                         "(renderer.shadow_maps.ray_traced_distance)");
     case BufferName::Final: return "no pass writes the final buffer yet (the image after TAA, which shadowbench does not have)";
     case BufferName::Denoised:
       if (sc.renderer.denoiser.enabled) return std::nullopt;
@@ -220,8 +241,33 @@ std::optional<std::string> untimedPass(const Node& s, const Scenario& sc, std::s
   return std::nullopt;
 }
 
-std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light) {
+// The hybrid's band: the blend regions and blend_seam exist only with one, blend_seam only where it
+// has a width (its profile's bins are eighths of it). `banded` is the scenario whose band measures
+// (a control's healthy scenario; harness/measure.h, MeasureOptions::bands).
+std::optional<Unmeasured> bandNeeded(const Scenario& banded, const std::string& name, BufferName b, Region region, int light) {
+  const Scenario& sc = banded;
+  const ShadowMapSettings& sm = sc.renderer.shadowMaps;
+  const bool blendRegion = region == Region::BeforeBlend || region == Region::Blend || region == Region::AfterBlend;
+  if (blendRegion && !(sm.enabled && sm.hybrid()))
+    return Unmeasured{"region", "region " + std::string(toString(region)) +
+                                    " is bounded by the hybrid's band, and this scenario has no hybrid (renderer.shadow_maps.ray_traced_distance)"};
+  if (name != "blend_seam") return std::nullopt;
+  if (!(sm.enabled && sm.hybrid()))
+    return Unmeasured{"metric", "blend_seam profiles the hybrid's band, and this scenario has no hybrid (renderer.shadow_maps.ray_traced_distance)"};
+  if (b != BufferName::Visibility) return Unmeasured{"buffer", "blend_seam is measured on the visibility buffer, the hybrid's"};
+  for (size_t l = 0; l < sc.lights.size(); ++l)
+    if ((light < 0 || static_cast<size_t>(light) == l) && sm.blendWidthOf(l) <= 0.0f)
+      return Unmeasured{"metric", "blend_seam's bins are eighths of the band, and light " + std::to_string(l) +
+                                      "'s band has no width (renderer.shadow_maps.blend_width)"};
+  return std::nullopt;
+}
+
+std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const MetricInfo& m, BufferName b, Region region, int light,
+                                     const Scenario* banded) {
   const std::string name(m.name);
+  if (!m.perRegion && region != Region::All)
+    return Unmeasured{"region", "metric " + name + " is measured over the whole image: region must be \"all\""};
+  if (auto why = bandNeeded(banded ? *banded : sc, name, b, region, light)) return why;
   if (m.kind == MetricKind::Cost || m.kind == MetricKind::Other) {
     if (b != BufferName::Visibility) return Unmeasured{"buffer", "metric " + name + " is not per buffer"};
     if (region != Region::All) return Unmeasured{"region", "metric " + name + " is not per region"};
@@ -232,8 +278,6 @@ std::optional<Unmeasured> unmeasured(const Node& s, const Scenario& sc, const Me
     if (b != BufferName::Visibility && (b != BufferName::Shadowmap || name == "lag_frames"))
       return Unmeasured{"buffer", "temporal metrics are measured on the visibility and shadowmap buffers (lag_frames on visibility only)"};
     if (auto why = unwrittenBuffer(s, sc, b)) return Unmeasured{"buffer", *why};
-    if (!m.perRegion && region != Region::All)
-      return Unmeasured{"region", "metric " + name + " is measured over the whole image: region must be \"all\""};
     if (sc.frames < 2) return Unmeasured{"metric", "temporal metrics need at least 2 timed frames, and frames is 1"};
     return motionNeeded(sc, name);
   }

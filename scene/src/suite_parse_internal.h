@@ -42,7 +42,9 @@ struct Unmeasured {
 };
 // Why no frame of the scenario times `pass` (a known pass name), or nothing when the renderer times it.
 std::optional<std::string> untimedPass(const Node& scenario, const Scenario& sc, std::string_view pass);
+// `banded`: the scenario whose hybrid band the blend regions and blend_seam are measured in (a
+// control's healthy one); null: `sc` itself.
 std::optional<Unmeasured> unmeasured(const Node& scenario, const Scenario& sc, const MetricInfo& m, BufferName b, Region region,
-                                     int light);
+                                     int light, const Scenario* banded = nullptr);
 
 }  // namespace sb::detail

@@ -154,6 +154,19 @@ void parseJitter(ParseContext& c, const Node& s, Scenario& sc) {
   sc.jitterLength = c.r.integer(n, "length", sc.jitterLength, 1, 1024);
 }
 
+// A number for every light, or an array with one per light (settings_in_use checks the count against
+// the lights once they are merged); an empty array is the setting left off.
+std::vector<float> perLight(Reader& r, const Node& parent, std::string_view key, const std::vector<float>& def) {
+  Node n = parent.child(key);
+  if (n.missing()) return def;
+  if (n.value().is_array()) {
+    std::vector<float> out;
+    for (double v : r.numbers(n, 0, 64, 0.0, 1e6)) out.push_back(static_cast<float>(v));
+    return out;
+  }
+  return {static_cast<float>(r.number(parent, key, 0.0, 0.0, 1e6))};
+}
+
 RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string& top) {
   RendererSettings rs;
   Reader& r = c.r;
@@ -186,7 +199,8 @@ RendererSettings parseRenderer(ParseContext& c, const Node& n, const std::string
     sm.stabilize = r.boolean(m, "stabilize", sm.stabilize);
     sm.depthBias = static_cast<float>(r.number(m, "depth_bias", sm.depthBias, 0.0, 100.0));
     sm.slopeBias = static_cast<float>(r.number(m, "slope_bias", sm.slopeBias, 0.0, 100.0));
-    sm.rayTracedDistance = static_cast<float>(r.number(m, "ray_traced_distance", sm.rayTracedDistance, 0.0, 1e6));
+    sm.rayTracedDistance = perLight(r, m, "ray_traced_distance", sm.rayTracedDistance);
+    sm.blendWidth = perLight(r, m, "blend_width", sm.blendWidth);
   }
   if (Node d = n.child("debug"); !d.missing() && r.object(d, suiteKeys("renderer.debug"))) {
     rs.debug.alphaTest = r.boolean(d, "alpha_test", rs.debug.alphaTest);
@@ -270,6 +284,24 @@ void parseVersus(ParseContext& c, const Node& s, const Node& g, const Scenario& 
     c.r.error(v, *why);
 }
 
+// A gate's `against`: the renderer buffer its image metric is taken against, in place of the reference.
+void parseAgainst(ParseContext& c, const Node& s, const Node& g, const Scenario& sc, const MetricInfo* info, bool measured, GateSpec& gate) {
+  Node a = g.child("against");
+  if (a.missing()) return;
+  gate.against = c.r.enumeration(g, "against", BufferName::Visibility, kGateBuffers);
+  if (info && (info->kind != MetricKind::Image || gate.metric.rfind("flip_", 0) == 0 || gate.metric == "blend_seam"))
+    c.r.error(a, "against takes an image metric other than FLIP's and blend_seam, which are taken against the reference only, and " +
+                     gate.metric + " is not one");
+  else if (gate.versus)
+    c.r.error(a, "against and versus cannot both be given: versus subtracts the same metric on a second buffer, against replaces the reference");
+  else if (*gate.against == gate.buffer)
+    c.r.error(a, "against names the gate's own buffer, \"" + std::string(nameOf(kBuffers, gate.buffer)) + "\": give the other one");
+  else if (*gate.against == BufferName::Accumulated || gate.buffer == BufferName::Accumulated)
+    c.r.error(a, "against compares two buffers of one frame, and the accumulated buffer is a mean over frames");
+  else if (auto why = measured ? unwrittenBuffer(s, sc, *gate.against) : std::nullopt)
+    c.r.error(a, *why);
+}
+
 // `measured`: refuse a gate no run of the scenario measures. A control's patched scenario is parsed
 // without it: its gates are the scenario's, checked there, and the patch in checkControlGates.
 std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, const Scenario& sc, bool measured) {
@@ -312,8 +344,10 @@ std::vector<GateSpec> parseGates(ParseContext& c, const Node& s, const Node& n, 
       c.r.error(g.has(u->field) ? g.child(u->field) : g.child("metric"), u->why);
     }
     parseVersus(c, s, g, sc, info, measured, gate);
+    parseAgainst(c, s, g, sc, info, measured, gate);
     std::string def = gate.metric + (gate.pass.empty() ? "" : "/" + gate.pass) + "/" + std::string(nameOf(kBuffers, gate.buffer)) +
-                      (gate.versus ? "-vs-" + std::string(nameOf(kBuffers, *gate.versus)) : "") + "/" +
+                      (gate.versus ? "-vs-" + std::string(nameOf(kBuffers, *gate.versus)) : "") +
+                      (gate.against ? "-against-" + std::string(nameOf(kBuffers, *gate.against)) : "") + "/" +
                       std::string(nameOf(kRegions, gate.region));
     gate.name = c.r.string(g, "name", def);
     if (!names.insert(gate.name).second) c.r.error(g.has("name") ? g.child("name").path() : g.path(), "gate name \"" + gate.name + "\" is used twice; give each gate a name");
@@ -341,7 +375,7 @@ void checkCurveKey(ParseContext& c, const Node& s, const Node& axis, const std::
   if (parts.size() < 2 || (info->kind != MetricKind::Image && info->kind != MetricKind::Temporal)) return;
   std::optional<BufferName> buffer = valueOf(kBuffers, parts[1]);
   if (!buffer) {
-    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised, shadowmap or accumulated), got \"" + parts[1] + "\"");
+    c.r.error(axis, "\"" + key + "\": expected a buffer after the metric (visibility, denoised, shadowmap, raytraced or accumulated), got \"" + parts[1] + "\"");
     return;
   }
   Region region = parts.size() > 2 ? valueOf(kRegions, parts[2]).value_or(Region::All) : Region::All;
@@ -397,7 +431,7 @@ void checkControlGates(ParseContext& c, const Node& set, const Node& patched, co
     // A gate the scenario itself cannot measure is reported there.
     if (!judged || !info || unmeasured(scenario, sc, *info, g.buffer, g.region, g.light)) continue;
     if (!g.pass.empty() && untimedPass(scenario, sc, g.pass)) continue;
-    if (auto u = unmeasured(patched, *ctl.scenario, *info, g.buffer, g.region, g.light))
+    if (auto u = unmeasured(patched, *ctl.scenario, *info, g.buffer, g.region, g.light, &sc))
       c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + u->why);
     else if (auto why = g.pass.empty() ? std::nullopt : untimedPass(patched, *ctl.scenario, g.pass))
       c.r.error(set, "gate \"" + g.name + "\" cannot be measured with this patch: " + *why);

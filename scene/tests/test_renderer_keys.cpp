@@ -43,6 +43,8 @@ const Shown kShown[] = {
     {"renderer.shadow_maps.max_distance", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, NothingIsShadowedBeyondTheMaxDistance"},
     {"renderer.shadow_maps.stabilize", "renderer/tests/test_shadow_map_views.cpp", "ShadowMapViews, StabilisedCascadesMoveByWholeTexelsAndKeepTheirSize"},
     {"renderer.shadow_maps.depth_bias", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, DefaultBiasesShowNoAcneFarFromTheOriginAndNoBiasDoes"},
+    {"renderer.shadow_maps.ray_traced_distance", "renderer/tests/test_hybrid.cpp", "Hybrid, RaysBeforeTheBandMapsBeyondAndABlendBetween"},
+    {"renderer.shadow_maps.blend_width", "renderer/tests/test_hybrid.cpp", "Hybrid, ZeroWidthIsAStepAndAWiderBandSpreadsIt"},
     {"renderer.shadow_maps.slope_bias", "renderer/tests/test_shadow_maps.cpp", "ShadowMaps, DefaultBiasesShowNoAcneFarFromTheOriginAndNoBiasDoes"},
     {"renderer.debug.alpha_test", "renderer/tests/test_shadows.cpp", "Shadows, AlphaTestOnAndOffDifferOnFenceAndFoliage"},
     {"renderer.debug.translucent_layer_weight", "renderer/tests/test_settings.cpp", "Settings, TranslucentLayerWeightIsTheLightEachPaneTakes"},
@@ -63,9 +65,8 @@ struct Refused {
   const char* parserCase;
 };
 
-const Refused kRefused[] = {
-    {"renderer.shadow_maps.ray_traced_distance", "shadow_map_hybrid"},
-};
+// None today: every key is honoured (a combination may still be refused, as the hybrid with the denoiser is).
+const std::vector<Refused> kRefused = {};
 
 struct Exempt {
   const char* key;

@@ -166,8 +166,35 @@ const Case kCases[] = {
     {"zero_tile", R"({"renderer": {"tile_size": 0}})", true, "scenarios[0].renderer.tile_size", "expected an integer in [1, 256], got 0"},
     {"adaptive_bool", R"({"renderer": {"adaptive": {"enabled": "yes"}}})", true, "scenarios[0].renderer.adaptive.enabled",
      "expected true or false, got \"yes\""},
-    {"shadow_map_hybrid", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": 40}}})", true,
-     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "the hybrid (ray traced up to a distance, shadow mapped beyond) is not implemented yet"},
+    {"hybrid_with_denoiser", R"({"renderer": {"denoiser": {"enabled": true}, "shadow_maps": {"enabled": true, "ray_traced_distance": 40}}})", true,
+     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "the hybrid with the denoiser is not implemented yet"},
+    {"blend_width_without_hybrid", R"({"renderer": {"shadow_maps": {"enabled": true, "blend_width": 4}}})", true,
+     "scenarios[0].renderer.shadow_maps.blend_width", "has no effect without the hybrid"},
+    {"hybrid_per_light_count", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": [10, 20]}}})", true,
+     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "one per light (1), got 2 values"},
+    {"hybrid_negative", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": -1}}})", true,
+     "scenarios[0].renderer.shadow_maps.ray_traced_distance", "expected a number in [0, 1e+06], got -1"},
+    {"blend_region_without_hybrid", R"({"gates": [{"metric": "rmse", "region": "before_blend", "threshold": 1}]})", true,
+     "scenarios[0].gates[0].region", "region before_blend is bounded by the hybrid's band, and this scenario has no hybrid"},
+    {"raytraced_without_hybrid", R"({"renderer": {"shadow_maps": {"enabled": true}}, "gates": [{"metric": "rmse", "buffer": "raytraced", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].buffer", "the raytraced buffer is the rays' own visibility beside the hybrid's"},
+    {"blend_seam_without_hybrid", R"({"gates": [{"metric": "blend_seam", "threshold": 1}]})", true, "scenarios[0].gates[0].metric",
+     "blend_seam profiles the hybrid's band, and this scenario has no hybrid"},
+    {"blend_seam_without_width", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": 8}}, "gates": [{"metric": "blend_seam", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].metric", "light 0's band has no width"},
+    {"blend_seam_per_region", R"({"renderer": {"shadow_maps": {"enabled": true, "ray_traced_distance": 8, "blend_width": 2}},
+                                  "gates": [{"metric": "blend_seam", "region": "blend", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].region", "metric blend_seam is measured over the whole image: region must be \"all\""},
+    {"against_flip", R"({"renderer": {"shadow_maps": {"enabled": true}}, "gates": [{"metric": "flip_mean", "against": "shadowmap", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].against", "against takes an image metric other than FLIP's and blend_seam"},
+    {"against_itself", R"({"gates": [{"metric": "rmse", "against": "visibility", "threshold": 1}]})", true, "scenarios[0].gates[0].against",
+     "against names the gate's own buffer"},
+    {"against_with_versus", R"({"renderer": {"shadow_maps": {"enabled": true}}, "gates": [{"metric": "rmse", "versus": "shadowmap", "against": "shadowmap", "threshold": 1}]})",
+     true, "scenarios[0].gates[0].against", "against and versus cannot both be given"},
+    {"against_unwritten", R"({"gates": [{"metric": "rmse", "against": "shadowmap", "threshold": 1}]})", true, "scenarios[0].gates[0].against",
+     "only the shadow_maps pass writes the shadowmap buffer"},
+    {"against_accumulated", R"({"gates": [{"metric": "rmse", "against": "accumulated", "threshold": 1}]})", true, "scenarios[0].gates[0].against",
+     "the accumulated buffer is a mean over frames"},
     {"shadow_map_cascades_while_off", R"({"renderer": {"shadow_maps": {"cascades": 2}}})", true, "scenarios[0].renderer.shadow_maps.cascades",
      "has no effect with shadow maps off (renderer.shadow_maps.enabled is false by default)"},
     {"shadow_map_resolution_while_off", R"({"renderer": {"shadow_maps": {"enabled": false, "resolution": 512}}})", true,
@@ -255,7 +282,7 @@ const Case kCases[] = {
     {"gate_on_final", R"({"gates": [{"metric": "rmse", "buffer": "final", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
      "no pass writes the final buffer yet"},
     {"gate_unknown_buffer", R"({"gates": [{"metric": "rmse", "buffer": "colour", "threshold": 1}]})", true, "scenarios[0].gates[0].buffer",
-     "expected one of \"visibility\", \"denoised\", \"shadowmap\", \"accumulated\", got \"colour\""},
+     "expected one of \"visibility\", \"denoised\", \"shadowmap\", \"raytraced\", \"accumulated\", got \"colour\""},
     {"gate_denoised_without_denoiser", R"({"gates": [{"metric": "rmse", "buffer": "denoised", "threshold": 1}]})", true,
      "scenarios[0].gates[0].buffer", "only the denoiser writes the denoised buffer, and renderer.denoiser.enabled is false by default"},
     {"gate_accumulated_moving", R"({"gates": [{"metric": "rmse", "buffer": "accumulated", "threshold": 1}],
@@ -307,7 +334,7 @@ const Case kCases[] = {
     {"curve_on_denoised_without_denoiser", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/denoised/all/light0"}]})",
      true, "scenarios[0].curves[0].y", "only the denoiser writes the denoised buffer"},
     {"curve_unknown_buffer", R"({"curves": [{"name": "c", "vary": "rays_per_pixel", "values": [1, 2], "x": "rays_per_pixel", "y": "rmse/vis/all/light0"}]})",
-     true, "scenarios[0].curves[0].y", "expected a buffer after the metric (visibility, denoised, shadowmap or accumulated), got \"vis\""},
+     true, "scenarios[0].curves[0].y", "expected a buffer after the metric (visibility, denoised, shadowmap, raytraced or accumulated), got \"vis\""},
     {"gate_missing_threshold", R"({"gates": [{"metric": "rmse"}]})", true, "scenarios[0].gates[0].threshold", "missing required number"},
     {"gate_bad_comparison", R"({"gates": [{"metric": "rmse", "comparison": "==", "threshold": 1}]})", true, "scenarios[0].gates[0].comparison",
      "got \"==\""},
@@ -361,10 +388,9 @@ TEST(SuiteParser, UnusedSettingsAreRefusedWithTheirReason) {
   std::vector<std::string> got;
   for (const Diagnostic& i : d.items()) got.push_back(i.str());
   EXPECT_EQ(got, (std::vector<std::string>{
-                     "case.json: scenarios[0].renderer.shadow_maps.ray_traced_distance: the hybrid (ray traced up to a distance, shadow "
-                     "mapped beyond) is not implemented yet: shadow maps are rendered beside the ray-traced shadows, into the shadowmap "
-                     "buffer, so it must be 0",
                      "case.json: scenarios[0].renderer.shadow_maps.cascades: has no effect with shadow maps off "
+                     "(renderer.shadow_maps.enabled is false by default)",
+                     "case.json: scenarios[0].renderer.shadow_maps.ray_traced_distance: has no effect with shadow maps off "
                      "(renderer.shadow_maps.enabled is false by default)",
                      "case.json: scenarios[0].renderer.denoiser.radius: has no effect with the denoiser off (renderer.denoiser.enabled is "
                      "false by default)",
@@ -394,7 +420,7 @@ TEST(SuiteParser, DefaultValuesOfUnusedSettingsAreAccepted) {
                                    "denoiser": {"radius": 4, "edge_stopping": true, "depth_sigma": 0.02, "normal_sigma": 0.1},
                                    "shadow_maps": {"enabled": false, "cascades": 3, "resolution": 1024, "split_lambda": 0.75,
                                                    "max_distance": 0, "stabilize": true, "depth_bias": 1, "slope_bias": 1,
-                                                   "ray_traced_distance": 0}}})");
+                                                   "ray_traced_distance": [], "blend_width": []}}})");
   EXPECT_TRUE(d.empty()) << d.str();
 }
 

@@ -43,7 +43,8 @@ SB_CONST uint kBindShadowMapLights = 21;  // ShadowMapLight per light: its views
 SB_CONST uint kBindShadowMapViews = 22;   // ShadowMapView[]: every light's views, light by light
 SB_CONST uint kBindShadowAtlas = 23;      // float[]: each view's depth map, resolution^2 each, view by view
 SB_CONST uint kBindShadowMap = 24;        // float per pixel per light: shadow-mapped visibility
-SB_CONST uint kBindingCount = 25;
+SB_CONST uint kBindHybrid = 25;           // float per pixel per light: the rays and the maps blended by view depth
+SB_CONST uint kBindingCount = 26;
 
 // Counters per light, in this order (skip reasons as sampling.h's skipReason numbers them).
 SB_CONST uint kCounterRaysTraced = 0u;
@@ -127,7 +128,7 @@ struct ShadowMapView {
 // A light's shadow map: which views hold it and how it is filtered (docs/shadow-maps.md).
 struct ShadowMapLight {
   vec4 cascadeFar;     // cascades: each cascade's far end, metres of view depth along `forward`
-  vec4 forward;        // cascades: xyz, the camera's unit view direction (which cascade a pixel reads)
+  vec4 forward;        // xyz, the camera's unit view direction: which cascade a pixel reads, the hybrid's view depth
   uint firstView;      // into ShadowMapView[] and the atlas
   uint viewCount;
   uint kind;           // kShadowMap*
@@ -136,6 +137,12 @@ struct ShadowMapLight {
   float depthBias;     // texels
   float slopeBias;     // texels per unit of tan(angle between normal and light)
   float maxDistance;   // cascades: beyond this view depth nothing is shadowed (V 1)
+  // The hybrid: rays up to rayTracedDistance of view depth, the maps beyond rayTracedDistance +
+  // blendWidth, linearly between (a step at rayTracedDistance when blendWidth is 0).
+  float rayTracedDistance;
+  float blendWidth;
+  uint blends;         // 1: the hybrid blends this light (0: its `hybrid` plane is its rays)
+  float pad0;
 };
 
 struct PushConstants {
@@ -200,7 +207,7 @@ struct ShadowPayload {
 #ifdef __cplusplus
 static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 16 + 24 * 4, "FrameUniforms must match std430");
 static_assert(sizeof(ShadowMapView) == 80, "ShadowMapView must match std430");
-static_assert(sizeof(ShadowMapLight) == 64, "ShadowMapLight must match std430");
+static_assert(sizeof(ShadowMapLight) == 80, "ShadowMapLight must match std430");
 static_assert(sizeof(PushConstants) == 16, "PushConstants must match std430");
 static_assert(sizeof(GpuInstance) == 144, "GpuInstance must match std430");
 static_assert(sizeof(GpuMesh) == 16, "GpuMesh must match std430");

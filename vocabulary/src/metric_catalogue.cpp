@@ -19,6 +19,8 @@ const std::vector<MetricInfo>& metricCatalogue() {
       {"max_abs_error", K::Image, A::MaxOverFrames, false, false, "largest absolute error of V"},
       {"over_tolerance_share", K::Image, A::MeanOverFrames, false, false, "share of pixels whose |error| exceeds the tolerance"},
       {"worst_tile_rmse", K::Image, A::MaxOverFrames, false, false, "RMSE of the worst 16x16 tile"},
+      {"blend_seam", K::Image, A::OverTimedFrames, false, false,
+       "largest change of the shadow maps' fitted share in the hybrid between neighbouring eighths of its band", false},
       {"temporal_std_mean", K::Temporal, A::OverTimedFrames, false, false, "mean per-pixel standard deviation over the timed frames"},
       {"temporal_std_p99", K::Temporal, A::OverTimedFrames, false, false, "99th percentile of the per-pixel standard deviation"},
       {"temporal_change_mean", K::Temporal, A::OverTimedFrames, false, false, "mean absolute frame-to-frame change"},

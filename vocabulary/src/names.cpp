@@ -19,6 +19,7 @@ const std::vector<EnumName<BufferName>>& bufferNames() {
   static const std::vector<EnumName<BufferName>> k = {{"visibility", BufferName::Visibility},
                                                       {"denoised", BufferName::Denoised},
                                                       {"shadowmap", BufferName::Shadowmap},
+                                                      {"raytraced", BufferName::Raytraced},
                                                       {"final", BufferName::Final},
                                                       {"accumulated", BufferName::Accumulated}};
   return k;
@@ -30,13 +31,16 @@ const std::vector<EnumName<Region>>& regionNames() {
                                                   {"lit", Region::Lit},
                                                   {"umbra", Region::Umbra},
                                                   {"penumbra", Region::Penumbra},
-                                                  {"depth_edge", Region::DepthEdge}};
+                                                  {"depth_edge", Region::DepthEdge},
+                                                  {"before_blend", Region::BeforeBlend},
+                                                  {"blend", Region::Blend},
+                                                  {"after_blend", Region::AfterBlend}};
   return k;
 }
 std::string_view toString(Region v) { return nameIn(regionNames(), v); }
 
 std::string channelName(LightChannel c, size_t light) {
-  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised", "culled", "shadowmap"};
+  static constexpr const char* kPrefix[] = {"V", "V_stderr", "hitT", "rays", "denoised", "culled", "shadowmap", "raytraced"};
   return std::string(kPrefix[static_cast<size_t>(c)]) + "." + std::to_string(light);
 }
 
@@ -51,6 +55,7 @@ std::optional<LightChannel> bufferChannel(BufferName b) {
     case BufferName::Visibility: return LightChannel::Visibility;
     case BufferName::Denoised: return LightChannel::Denoised;
     case BufferName::Shadowmap: return LightChannel::Shadowmap;
+    case BufferName::Raytraced: return LightChannel::Raytraced;
     case BufferName::Final: return std::nullopt;
     case BufferName::Accumulated: return std::nullopt;
   }
@@ -63,7 +68,8 @@ const std::vector<EnumName<Pass>>& passTable() {
       {"tlas", Pass::Tlas},                        {"gbuffer", Pass::Gbuffer},
       {"gbuffer_unjittered", Pass::GbufferUnjittered}, {"shadow_maps", Pass::ShadowMaps},
       {"shadows", Pass::Shadows},                  {"adaptive", Pass::Adaptive},
-      {"denoise", Pass::Denoise},                  {"composite", Pass::Composite}};
+      {"denoise", Pass::Denoise},                  {"hybrid", Pass::Hybrid},
+      {"composite", Pass::Composite}};
   return k;
 }
 std::string_view toString(Pass p) { return nameIn(passTable(), p); }

@@ -4,6 +4,7 @@
 #include "passes/denoise/denoise_pass.h"
 #include "passes/frame_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
+#include "passes/hybrid/hybrid_pass.h"
 #include "passes/shadow_maps/shadow_map_pass.h"
 #include "passes/shadows/shadow_pass.h"
 
@@ -20,6 +21,7 @@ const std::vector<GraphEntry>& frameGraph() {
       {"shadow_maps",        S::Frame,                  &ShadowMapPass::slots, &ShadowMapPass::runs,       &ShadowMapPass::make,          M::OnFirstRun,   {Pass::ShadowMaps}},
       {"shadows",            S::Frame,                  &ShadowPass::slots,  &ShadowPass::runs,           &ShadowPass::make,             M::WithRenderer, {Pass::Shadows}},
       {"denoise",            S::Frame,                  &DenoisePass::slots, &DenoisePass::runs,          &DenoisePass::make,            M::OnFirstRun,   {Pass::Denoise}},
+      {"hybrid",             S::Frame,                  &HybridPass::slots,  &HybridPass::runs,           &HybridPass::make,             M::OnFirstRun,   {Pass::Hybrid}},
   };
   // clang-format on
   return graph;

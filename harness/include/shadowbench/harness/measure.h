@@ -1,6 +1,7 @@
 #pragma once
 // From one scenario's rendered frames and references to the flat metric map the report carries and
-// the gates read. Keys: `<metric>/<buffer>/<region>/light<i>` for image and temporal metrics,
+// the gates read. Keys: `<metric>/<buffer>/<region>/light<i>` for image and temporal metrics (the
+// buffer `<buffer>-against-<other>` for an image metric taken against another renderer buffer),
 // `pass_ms/<pass>`, `frame_ms`, `rays_cast`, `rays_per_pixel`, `as_build_ms`, `as_bytes` for costs,
 // `reference_stderr_mean/light<i>` for the reference's own noise, `flip_ppd`, and
 // `determinism_max_diff`, `determinism_pixels` when frame 0 was rendered twice.
@@ -33,9 +34,16 @@ struct MeasureOptions {
   // of them belongs to are not computed (FLIP's error maps, temporal statistics, lag,
   // reprojection), and every wanted key has the value a full measure() gives it. Unset: all.
   std::optional<std::set<std::string>> only;
+  // The scenario whose hybrid band bounds the blend regions; null: the one measured. A control is
+  // measured in its healthy scenario's band, as against its reference, so one that moves the band
+  // is seen where the scenario says the band is.
+  const Scenario* bands = nullptr;
 };
 
-std::string metricKey(std::string_view metric, BufferName buffer, Region region, uint32_t light);
+// `against`: the metric taken against that renderer buffer instead of the reference
+// (`rmse/visibility-against-raytraced/before_blend/light0`).
+std::string metricKey(std::string_view metric, BufferName buffer, Region region, uint32_t light,
+                      std::optional<BufferName> against = std::nullopt);
 std::string costKey(std::string_view metric, std::string_view pass = {});
 
 // Image metrics are computed on every frame that has a reference and averaged over them

@@ -1,10 +1,13 @@
 #pragma once
 // Region masks taken from the reference: where a metric is computed. lit: V = 1, umbra: V = 0,
 // penumbra: 0 < V < 1 (translucent shadows fall here too), depth_edge: a band along depth
-// discontinuities, where a denoiser bleeds. Only covered pixels (a surface, not background) count.
+// discontinuities, where a denoiser bleeds; before_blend, blend, after_blend: view depths up to, inside
+// and from the far end of the hybrid's band (docs/metrics.md). Only covered pixels (a surface, not
+// background) count.
 #include "shadowbench/scene/scenario.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace sb {
@@ -30,10 +33,23 @@ struct RegionOptions {
   // of it at a 5 cm near plane), so no surface edge would pass the test. 0: depths are distances already.
   float nearZ = 0.0f;
   float farZ = 0.0f;
+  // The hybrid's band for this light, metres of view depth: the blend regions' bounds. None: no hybrid,
+  // and those regions are empty.
+  struct Band {
+    float from = 0.0f, to = 0.0f;
+  };
+  std::optional<Band> blend;
 };
 
-// `referenceV`, `coverage` and `depth` are the reference's buffers (width * height each).
+bool isBlendRegion(Region r);
+// Distances along the view axis from the reference's depths (NDC with the options' planes, else as given).
+std::vector<float> viewDepths(const std::vector<float>& ndcOrDistance, const RegionOptions& o);
+
+// `referenceV`, `coverage` and `depth` are the reference's buffers (width * height each). `rendered`,
+// the renderer's depth of the same frame where there is one, bounds the blend regions too: a pixel is
+// in one only where both depths put it there.
 RegionMask regionMask(Region region, const std::vector<float>& referenceV, const std::vector<float>& coverage,
-                      const std::vector<float>& depth, uint32_t width, uint32_t height, const RegionOptions& o = {});
+                      const std::vector<float>& depth, uint32_t width, uint32_t height, const RegionOptions& o = {},
+                      const std::vector<float>* rendered = nullptr);
 
 }  // namespace sb

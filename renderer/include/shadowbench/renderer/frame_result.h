@@ -11,7 +11,8 @@
 namespace sb {
 
 struct LightBuffers {
-  std::vector<float> visibility;  // mean of the rays, 0..1
+  std::vector<float> visibility;  // mean of the rays, 0..1; with the hybrid, the rays and the maps blended
+  std::vector<float> raytraced;   // the rays' own V where the hybrid blends them (else empty)
   std::vector<float> hitT;        // distance to the blocker the anyhit accepted; kNoBlocker (shared/sampling.h) where none
   std::vector<float> rays;        // samples taken (0 where skipped or no surface)
   std::vector<float> denoised;    // the spatial denoiser's V; empty unless renderer.denoiser.enabled

@@ -93,7 +93,6 @@ void addCascades(const Scenario& s, const CameraPose& pose, const Light& l, cons
   sl.kind = shared::kShadowMapCascades;
   sl.viewCount = sm.cascades;
   sl.maxDistance = farZ;
-  sl.forward = glm::vec4(glm::vec3(forward), 0.0f);
   sl.lightSize = static_cast<float>(std::tan(glm::radians(static_cast<double>(l.angularDiameterDeg)) / 2.0));
   double a = s.camera.nearZ;
   for (uint32_t c = 0; c < sm.cascades; ++c) {
@@ -200,6 +199,14 @@ ShadowMapFrame shadowMapViews(const Scenario& s, uint32_t frame, const std::vect
     sl.resolution = s.renderer.shadowMaps.resolution;
     sl.depthBias = s.renderer.shadowMaps.depthBias;
     sl.slopeBias = s.renderer.shadowMaps.slopeBias;
+    // The camera's axis: the cascades' split depths and the hybrid's band are view depths along it.
+    sl.forward = glm::vec4(glm::vec3(glm::normalize(glm::dvec3(pose.target) - glm::dvec3(pose.eye))), 0.0f);
+    if (s.renderer.shadowMaps.hybrid()) {
+      const size_t i = out.lights.size();
+      sl.blends = 1;
+      sl.rayTracedDistance = s.renderer.shadowMaps.distanceOf(i);
+      sl.blendWidth = s.renderer.shadowMaps.blendWidthOf(i);
+    }
     if (l.type == LightType::Directional) addCascades(s, pose, l, scene, out, sl);
     else addPerspective(s, pose, l, out, sl);
     out.lights.push_back(sl);

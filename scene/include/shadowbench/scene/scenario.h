@@ -102,8 +102,21 @@ struct ShadowMapSettings {
   bool stabilize = true;        // cascades: texel-snapped, rotation-invariant bounds (no shimmer)
   float depthBias = 1.0f;       // texels of the view
   float slopeBias = 1.0f;       // texels per unit of tan(angle between the normal and the light)
-  float rayTracedDistance = 0;  // the hybrid's band start (not implemented yet: refused unless 0)
+  // The hybrid: metres of view depth each light is ray traced to, then blended over blendWidth metres
+  // into its shadow maps. One value for every light, or one per light (a local light's own fade
+  // distance); empty: no hybrid, the rays' V is the frame's visibility everywhere.
+  std::vector<float> rayTracedDistance;
+  std::vector<float> blendWidth;  // one for every light or one per light; empty: 0, a step
+  bool hybrid() const { return !rayTracedDistance.empty(); }
+  // Light i's band: [distanceOf(i), distanceOf(i) + blendWidthOf(i)]; meaningful with hybrid() only.
+  float distanceOf(size_t light) const { return pick(rayTracedDistance, light); }
+  float blendWidthOf(size_t light) const { return pick(blendWidth, light); }
   bool operator==(const ShadowMapSettings&) const = default;
+
+ private:
+  static float pick(const std::vector<float>& v, size_t light) {
+    return v.empty() ? 0.0f : v.size() == 1 ? v[0] : v.at(light);
+  }
 };
 
 // Settings that reintroduce a defect on purpose, for known_bad controls and cost-gate tests.
@@ -161,6 +174,9 @@ struct GateSpec {
   // Image metrics: the gate judges metric(buffer) - metric(versus), same region and light: one
   // technique against another in this run (ray traced better than shadow mapped, by a margin).
   std::optional<BufferName> versus;
+  // Image metrics: taken against this renderer buffer in place of the reference (the hybrid against
+  // the rays before its band); regions are still the reference's.
+  std::optional<BufferName> against;
   Region region = Region::All;
   int light = -1;  // -1: every light (the gate holds for each); else the light's index
   Comparison comparison = Comparison::LessEqual;

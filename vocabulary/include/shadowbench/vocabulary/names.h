@@ -18,19 +18,22 @@ struct EnumName {
 };
 
 // ---- Buffers a gate, a curve or a preview reads (docs/metrics.md, "Buffers").
-enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated, Shadowmap };
+// Raytraced: the rays' own V where the hybrid blends them with the shadow maps into `visibility`.
+enum class BufferName : uint8_t { Visibility, Denoised, Final, Accumulated, Shadowmap, Raytraced };
 const std::vector<EnumName<BufferName>>& bufferNames();
 std::string_view toString(BufferName v);
 
 // ---- Regions of the reference's image that a metric is pooled over.
-enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge };
+// BeforeBlend, Blend, AfterBlend: view depths nearer than, inside and beyond the hybrid's blend band
+// (renderer.shadow_maps.ray_traced_distance); only scenarios with the hybrid have them.
+enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge, BeforeBlend, Blend, AfterBlend };
 const std::vector<EnumName<Region>>& regionNames();
 std::string_view toString(Region v);
 
 // ---- EXR channels of a frame. Per-light channels are "<prefix>.<light>", vector channels
 // "<prefix>.X|Y|Z".
 // Culled: the reference's reason a light casts no ray at a pixel (reference/src/culling.h).
-enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised, Culled, Shadowmap };
+enum class LightChannel : uint8_t { Visibility, StdError, HitT, Rays, Denoised, Culled, Shadowmap, Raytraced };
 std::string channelName(LightChannel c, size_t light);
 enum class VectorChannel : uint8_t { Normal, Position, Motion };
 std::string channelName(VectorChannel c, int axis);  // axis 0..2 (motion has X and Y only)
@@ -52,6 +55,7 @@ enum class Pass : uint8_t {
   Shadows,
   Adaptive,
   Denoise,
+  Hybrid,
   Composite,
 };
 const std::vector<EnumName<Pass>>& passTable();
