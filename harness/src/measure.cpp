@@ -113,7 +113,8 @@ struct FlipReferenceCache {
 struct RegionMaskCache {
   std::vector<Region> list;  // the regions measured, in the order of `masks`
   RegionOptions options;
-  const std::vector<float> *v = nullptr, *coverage = nullptr, *depth = nullptr, *rendered = nullptr;
+  uint32_t light = 0;        // whose hitT makes the contact region
+  const std::vector<float> *v = nullptr, *coverage = nullptr, *depth = nullptr, *rendered = nullptr, *hitT = nullptr;
   std::vector<RegionMask> masks;
 
   // `frame`: the rendered frame the masks are for, whose own depth bounds the blend regions too.
@@ -121,11 +122,12 @@ struct RegionMaskCache {
     const std::vector<float>& c = ref.at(kCoverageChannel);
     const std::vector<float>& d = ref.at(kDepthChannel);
     const std::vector<float>* r = options.blend ? frame.find(kDepthChannel) : nullptr;
-    const bool sameRendered = r == rendered || (r && rendered && sameBytes(*r, *rendered));
-    if (!v || !sameBytes(*v, refV) || !sameBytes(*coverage, c) || !sameBytes(*depth, d) || !sameRendered) {
+    const std::vector<float>* t = ref.find(channelName(LightChannel::HitT, light));
+    auto same = [](const std::vector<float>* a, const std::vector<float>* b) { return a == b || (a && b && sameBytes(*a, *b)); };
+    if (!v || !sameBytes(*v, refV) || !sameBytes(*coverage, c) || !sameBytes(*depth, d) || !same(r, rendered) || !same(t, hitT)) {
       masks.clear();
-      for (Region region : list) masks.push_back(regionMask(region, refV, c, d, s.width, s.height, options, r));
-      v = &refV, coverage = &c, depth = &d, rendered = r;
+      for (Region region : list) masks.push_back(regionMask(region, refV, c, d, s.width, s.height, options, r, t));
+      v = &refV, coverage = &c, depth = &d, rendered = r, hitT = t;
     }
     return masks;
   }
@@ -599,6 +601,7 @@ MetricMap measure(const Scenario& s, const Measurements& m, const MeasureOptions
   std::vector<ReferenceDerived> derived(s.lights.size());
   for (uint32_t light = 0; light < s.lights.size(); ++light) {
     derived[light].regions.list = measuredRegions(s, o);
+    derived[light].regions.light = light;
     derived[light].regions.options = regionOptions(s, o, light);
   }
   imageMetricsAllRegions(s, m, o, derived, out);

@@ -67,10 +67,11 @@ bool isBlendRegion(Region r) { return r == Region::BeforeBlend || r == Region::B
 
 RegionMask regionMask(Region region, const std::vector<float>& v, const std::vector<float>& coverage,
                       const std::vector<float>& ndcOrDistance, uint32_t w, uint32_t h, const RegionOptions& o,
-                      const std::vector<float>* rendered) {
+                      const std::vector<float>* rendered, const std::vector<float>* hitT) {
   RegionMask m;
   m.inside.assign(static_cast<size_t>(w) * h, 0);
   if (isBlendRegion(region) && !o.blend) return m;  // no hybrid, no band: empty, so its metrics are null
+  if (region == Region::Contact && (!hitT || hitT->size() != m.inside.size())) return m;
   std::vector<float> depth;
   if (region == Region::DepthEdge || isBlendRegion(region)) depth = viewDepths(ndcOrDistance, o);
   // Where the renderer's surface and the reference's lie on two sides of a band's end (a thin caster
@@ -89,6 +90,7 @@ RegionMask regionMask(Region region, const std::vector<float>& v, const std::vec
       case Region::Umbra: in = v[i] <= 0.0f; break;
       case Region::Penumbra: in = v[i] > 0.0f && v[i] < 1.0f; break;
       case Region::DepthEdge: in = band[i] != 0; break;
+      case Region::Contact: in = v[i] < 1.0f && (*hitT)[i] < o.contactDistance; break;
       // As hybrid.comp weighs them: the rays' alone up to the band, the maps' alone from its far end.
       case Region::BeforeBlend: in = std::max(depth[i], other[i]) <= o.blend->from; break;
       case Region::Blend: in = std::min(depth[i], other[i]) > o.blend->from && std::max(depth[i], other[i]) < o.blend->to; break;

@@ -50,6 +50,7 @@ Measurements fakeRun(const Scenario& s) {
     f.buffers.add("V.0") = edge(0.1f * static_cast<float>(k % 2));
     if (s.renderer.denoiser.enabled) f.buffers.add("denoised.0") = edge(0.0f);
     if (s.renderer.shadowMaps.enabled) f.buffers.add("shadowmap.0") = edge(0.3f);
+    if (s.renderer.shadowMaps.hybrid()) f.buffers.add("raytraced.0") = edge(0.2f);
     f.buffers.add("rays.0", 1.0f);
     f.buffers.add("motion.X", 0.0f);
     f.buffers.add("motion.Y", 0.0f);
@@ -93,6 +94,7 @@ std::vector<Variant> variants() {
       {"camera moves, two references", Json{{"camera", kMovingCamera}, {"reference", {{"frames", {0, 2}}}}}},
       {"camera moves, one reference", Json{{"camera", kMovingCamera}, {"reference", {{"frames", {1}}}}}},
       {"camera moves, shadow maps on", Json{{"camera", kMovingCamera}, {"renderer", {{"shadow_maps", {{"enabled", true}}}}}}},
+      {"still, hybrid", Json{{"renderer", {{"shadow_maps", {{"enabled", true}, {"ray_traced_distance", 8}, {"blend_width", 4}}}}}}},
   };
 }
 
@@ -107,8 +109,8 @@ TEST(GateCoverage, WhatTheParserAcceptsIsMeasuredAndWhatItRefusesIsNot) {
     std::optional<Scenario> plain = parse(variantScenario(v.patch));
     ASSERT_TRUE(plain) << v.label;
     for (const MetricInfo& info : metricCatalogue()) {
-      for (const char* buffer : {"visibility", "denoised", "shadowmap", "accumulated"}) {
-        for (const char* region : {"all", "penumbra"}) {
+      for (const char* buffer : {"visibility", "denoised", "shadowmap", "raytraced", "accumulated"}) {
+        for (const char* region : {"all", "penumbra", "before_blend"}) {
           Json gate{{"metric", info.name}, {"buffer", buffer}, {"region", region}, {"threshold", 1}};
           if (info.needsPass) gate["pass"] = "shadows";
           Json scenario = variantScenario(v.patch);
@@ -161,6 +163,28 @@ TEST(GateCoverage, AnAcceptedVersusGateReadsBothBuffers) {
     }
   }
   EXPECT_GT(accepted, 10u);
+}
+
+TEST(GateCoverage, AnAcceptedAgainstGateReadsTheMetricBetweenTheTwoBuffers) {
+  size_t accepted = 0;
+  for (const Variant& v : variants()) {
+    for (const char* a : {"visibility", "denoised", "shadowmap", "raytraced"}) {
+      for (const char* b : {"visibility", "denoised", "shadowmap", "raytraced"}) {
+        Json scenario = variantScenario(v.patch);
+        scenario["gates"] = Json::array({Json{{"metric", "rmse"}, {"buffer", a}, {"against", b}, {"region", "all"}, {"threshold", 1}}});
+        std::optional<Scenario> s = parse(scenario);
+        if (!s) continue;
+        ++accepted;
+        Measurements m = fakeRun(*s);
+        GateResult r = evaluateGates(*s, s->gates, measure(*s, m), passStats(m), std::nullopt).at(0);
+        ASSERT_TRUE(r.value.value) << v.label << ": " << a << " against " << b << ": " << r.reason;
+        EXPECT_EQ(r.metric, std::string("rmse/") + a + "-against-" + b + "/all/light0");
+        // The fake run's buffers are one edge shifted by 0, 0.1 (odd frames), 0.3 and 0.2 pixels: never equal.
+        EXPECT_GT(*r.value.value, 0.0) << v.label << ": " << a << " against " << b;
+      }
+    }
+  }
+  EXPECT_GT(accepted, 6u);
 }
 
 // Nothing writes the final buffer, so a run never has it: the parser refuses it on every scenario.

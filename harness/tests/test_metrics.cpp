@@ -82,6 +82,22 @@ TEST(Regions, DepthEdgeBandFollowsADepthStep) {
   EXPECT_FALSE(m.inside[5 * W + 19]);
 }
 
+// Contact: shadowed pixels whose nearest blocker is within the distance; lit ones never, whatever
+// their hitT, and none at all without the reference's hitT.
+TEST(Regions, ContactIsTheShadowWithANearBlocker) {
+  std::vector<float> v(N), coverage(N, 1.0f), depth(N, 5.0f), hitT(N);
+  for (size_t i = 0; i < N; ++i) {
+    v[i] = i < 300 ? 1.0f : i < 600 ? 0.0f : 0.5f;
+    hitT[i] = i % 2 == 0 ? 0.1f : 3.0f;  // every other pixel's blocker is near
+  }
+  hitT[0] = 0.01f;  // lit with a near hitT: no shadow, no contact
+  RegionOptions o;
+  EXPECT_EQ(regionMask(Region::Contact, v, coverage, depth, W, H, o, nullptr, &hitT).count, (N - 300) / 2);
+  o.contactDistance = 5.0f;
+  EXPECT_EQ(regionMask(Region::Contact, v, coverage, depth, W, H, o, nullptr, &hitT).count, N - 300);
+  EXPECT_EQ(regionMask(Region::Contact, v, coverage, depth, W, H, o).count, 0u);
+}
+
 TEST(Regions, DepthEdgesAreFoundInNdcDepthOfTheCamera) {
   // A surface at 10 m beside one at 12 m, written as the renderers write depth: Vulkan NDC of a
   // 5 cm .. 1000 m projection, where the two differ by about 0.02%.

@@ -139,7 +139,7 @@ std::string shadowMapBlock(const ScenarioResult& r) {
   else columns = {{"visibility", "ray traced, per frame"}};
   if (r.metrics.count("rmse/accumulated/all/light0")) columns.push_back({"accumulated", hybrid ? "hybrid, mean of the frames" : "ray traced, mean of the frames"});
   columns.push_back({"shadowmap", "shadow maps"});
-  std::vector<std::string> regions = {"all", "lit", "umbra", "penumbra", "depth_edge"};
+  std::vector<std::string> regions = {"all", "lit", "umbra", "penumbra", "depth_edge", "contact"};
   if (hybrid) regions.insert(regions.end(), {"before_blend", "blend", "after_blend"});
   std::string head = "<tr><th>region</th>";
   for (const auto& [buffer, label] : columns) head += "<th>RMSE: " + esc(label) + "</th>";

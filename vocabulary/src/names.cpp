@@ -32,6 +32,7 @@ const std::vector<EnumName<Region>>& regionNames() {
                                                   {"umbra", Region::Umbra},
                                                   {"penumbra", Region::Penumbra},
                                                   {"depth_edge", Region::DepthEdge},
+                                                  {"contact", Region::Contact},
                                                   {"before_blend", Region::BeforeBlend},
                                                   {"blend", Region::Blend},
                                                   {"after_blend", Region::AfterBlend}};

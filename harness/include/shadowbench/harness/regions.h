@@ -1,7 +1,9 @@
 #pragma once
 // Region masks taken from the reference: where a metric is computed. lit: V = 1, umbra: V = 0,
 // penumbra: 0 < V < 1 (translucent shadows fall here too), depth_edge: a band along depth
-// discontinuities, where a denoiser bleeds; before_blend, blend, after_blend: view depths up to, inside
+// discontinuities, where a denoiser bleeds; contact: shadowed pixels (V < 1) whose nearest blocker,
+// the reference's hitT, is within contactDistance, where a caster meets its receiver and shadow maps
+// lose the shadow to their bias; before_blend, blend, after_blend: view depths up to, inside
 // and from the far end of the hybrid's band (docs/metrics.md). Only covered pixels (a surface, not
 // background) count.
 #include "shadowbench/scene/scenario.h"
@@ -27,6 +29,7 @@ struct RegionMask {
 struct RegionOptions {
   float depthEdgeRelative = 0.05f;  // neighbours whose distances from the eye differ by more than this fraction
   int depthEdgeBand = 2;            // pixels on each side of an edge
+  float contactDistance = 0.25f;    // metres: a blocker this near makes a contact shadow
   // The projection the depth buffer came from: with farZ > nearZ > 0, depths are Vulkan NDC depths
   // (0..1, as the renderers write them) and are turned back into distances along the view axis before
   // the relative test; NDC depth itself is squeezed near 1 (a 10 m and a 12 m surface differ by 0.02%
@@ -47,9 +50,10 @@ std::vector<float> viewDepths(const std::vector<float>& ndcOrDistance, const Reg
 
 // `referenceV`, `coverage` and `depth` are the reference's buffers (width * height each). `rendered`,
 // the renderer's depth of the same frame where there is one, bounds the blend regions too: a pixel is
-// in one only where both depths put it there.
+// in one only where both depths put it there. `hitT`, the reference's nearest blocker per pixel, makes
+// the contact region (empty without it).
 RegionMask regionMask(Region region, const std::vector<float>& referenceV, const std::vector<float>& coverage,
                       const std::vector<float>& depth, uint32_t width, uint32_t height, const RegionOptions& o = {},
-                      const std::vector<float>* rendered = nullptr);
+                      const std::vector<float>* rendered = nullptr, const std::vector<float>* hitT = nullptr);
 
 }  // namespace sb

@@ -1,6 +1,6 @@
 #include "passes/denoise/denoise_pass.h"
 
-#include "shared/host_device.h"
+#include "passes/per_light_dispatch.h"
 
 namespace sb::passes {
 
@@ -46,7 +46,6 @@ const vk::Buffer* DenoisePass::output(std::string_view slot) const {
 
 void DenoisePass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vk::PassTimer& timer = frame.timer;
-  const uint32_t lights = static_cast<uint32_t>(frame.lights.size());
   timer.begin(cmd, Pass::Denoise);
   // The shadow pass's outputs are written before this reads them.
   vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -54,11 +53,7 @@ void DenoisePass::record(VkCommandBuffer cmd, FrameContext& frame) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.handle());
   mDescriptors.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
   for (uint32_t pass = 0; pass < 2; ++pass) {
-    for (uint32_t light = 0; light < lights; ++light) {
-      shared::PushConstants pc{0, light, pass, 0};
-      vkCmdPushConstants(cmd, mDescriptors.layout(), vk::FrameDescriptors::kStages, 0, sizeof(pc), &pc);
-      vkCmdDispatch(cmd, (mWidth + 7) / 8, (mHeight + 7) / 8, 1);  // denoise.comp's 8x8 workgroups
-    }
+    dispatchPerLight(cmd, mDescriptors, frame, pass);
     // The pass along y reads what the pass along x wrote, neighbours included.
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,

@@ -1,6 +1,6 @@
 #include "passes/hybrid/hybrid_pass.h"
 
-#include "shared/host_device.h"
+#include "passes/per_light_dispatch.h"
 
 namespace sb::passes {
 
@@ -35,15 +35,8 @@ void HybridPass::record(VkCommandBuffer cmd, FrameContext& frame) {
                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.handle());
   mDescriptors.bind(cmd, VK_PIPELINE_BIND_POINT_COMPUTE);
-  const uint32_t width = frame.scenario.width, height = frame.scenario.height;
-  for (uint32_t light = 0; light < frame.lights.size(); ++light) {
-    shared::PushConstants pc{0, light, 0, 0};
-    vkCmdPushConstants(cmd, mDescriptors.layout(), vk::FrameDescriptors::kStages, 0, sizeof(pc), &pc);
-    vkCmdDispatch(cmd, (width + 7) / 8, (height + 7) / 8, 1);  // hybrid.comp's 8x8 workgroups
-  }
-  vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                    VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
+  dispatchPerLight(cmd, mDescriptors, frame);
+  computeWritesVisibleToAll(cmd);
   frame.timer.end(cmd, Pass::Hybrid);
 }
 

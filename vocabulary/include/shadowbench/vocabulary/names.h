@@ -26,7 +26,9 @@ std::string_view toString(BufferName v);
 // ---- Regions of the reference's image that a metric is pooled over.
 // BeforeBlend, Blend, AfterBlend: view depths nearer than, inside and beyond the hybrid's blend band
 // (renderer.shadow_maps.ray_traced_distance); only scenarios with the hybrid have them.
-enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge, BeforeBlend, Blend, AfterBlend };
+// Contact: shadowed pixels whose nearest blocker (the reference's hitT) is close, where a caster meets
+// its receiver.
+enum class Region : uint8_t { All, Lit, Umbra, Penumbra, DepthEdge, Contact, BeforeBlend, Blend, AfterBlend };
 const std::vector<EnumName<Region>>& regionNames();
 std::string_view toString(Region v);
 
