@@ -123,6 +123,15 @@ std::vector<std::string> versusKeys(const Scenario& s, const GateSpec& g, const 
 
 int severity(Verdict v) { return v == Verdict::Fail ? 3 : v == Verdict::Inconclusive ? 2 : v == Verdict::Pass ? 1 : 0; }
 
+// Between two lights' results of one verdict, whether `a` is nearer failing (or further past it) than
+// `b`: so a gate over every light reports the light that decides it, and calibrate measures that one.
+bool worseThan(const GateSpec& g, const GateResult& a, const GateResult& b) {
+  if (severity(a.verdict) != severity(b.verdict)) return severity(a.verdict) > severity(b.verdict);
+  if (g.comparison == Comparison::Baseline || !a.value.value || !b.value.value) return false;
+  const bool lowerIsBetter = g.comparison == Comparison::Less || g.comparison == Comparison::LessEqual;
+  return lowerIsBetter ? *a.value.value > *b.value.value : *a.value.value < *b.value.value;
+}
+
 }  // namespace
 
 std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateSpec>& gates, const MetricMap& metrics,
@@ -132,7 +141,7 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
   for (const GateSpec& g : gates) {
     const MetricInfo* info = findMetric(g.metric);
     std::vector<std::string> keys = gateKeys(s, g, info);
-    // A gate over every light holds for each: its result is the worst light's.
+    // A gate over every light holds for each: its result is the worst light's, the one nearest failing.
     GateResult worst;
     bool first = true;
     auto find = [&](const std::string& key) {
@@ -151,7 +160,7 @@ std::vector<GateResult> evaluateGates(const Scenario& s, const std::vector<GateS
         value = !value.value ? value : !b.value ? b : MetricValue::of(*value.value - *b.value);
       }
       GateResult r = g.comparison == Comparison::Baseline ? baselineGate(g, read, value, info, passes, baseline) : absoluteGate(g, read, value);
-      if (first || severity(r.verdict) > severity(worst.verdict)) worst = r;
+      if (first || worseThan(g, r, worst)) worst = r;
       first = false;
     }
     if (first) worst = {g.name, g.metric, std::string(toString(g.comparison)), g.threshold, MetricValue::none("no light"), Verdict::Inconclusive, "the scenario has no light this gate reads"};

@@ -1,5 +1,5 @@
 // evaluateGates on metric maps written out by hand: a versus gate's value is its two buffers'
-// difference per light, the worst light decides, and a missing value makes it inconclusive with the
+// difference per light, the worst light decides (and reports itself even when every light passes), and a missing value makes it inconclusive with the
 // missing key's reason, never a pass.
 #include "shadowbench/harness/gates.h"
 #include "shadowbench/harness/measure.h"
@@ -42,6 +42,29 @@ TEST(Gates, VersusJudgesTheDifferenceOfTheTwoBuffersAndTheWorstLight) {
   EXPECT_NEAR(*strict.value.value, 0.10 - 0.13, 1e-12);  // light 1, where the rays win by less
   EXPECT_EQ(strict.metric, "rmse/accumulated/penumbra/light1 - rmse/shadowmap/penumbra/light1");
   EXPECT_NE(strict.reason.find("rmse/accumulated/penumbra/light1 - rmse/shadowmap/penumbra/light1 = -0.03"), std::string::npos) << strict.reason;
+}
+
+// A passing gate over every light reports the light nearest its threshold: the one calibrate must
+// place the threshold above, and the one a report reader needs to see.
+TEST(Gates, APassingGateReportsTheLightNearestFailing) {
+  MetricMap m;
+  m["rmse/visibility/penumbra/light0"] = MetricValue::of(0.10);
+  m["rmse/visibility/penumbra/light1"] = MetricValue::of(0.25);
+  Scenario s = twoLights();
+  GateSpec below;
+  below.name = "penumbra";
+  below.metric = "rmse";
+  below.region = Region::Penumbra;
+  below.threshold = 0.4;
+  GateResult r = evaluateGates(s, {below}, m, {}, std::nullopt).at(0);
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_EQ(r.metric, "rmse/visibility/penumbra/light1");
+  GateSpec above = below;
+  above.comparison = Comparison::GreaterEqual;
+  above.threshold = 0.05;
+  r = evaluateGates(s, {above}, m, {}, std::nullopt).at(0);
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_EQ(r.metric, "rmse/visibility/penumbra/light0");
 }
 
 TEST(Gates, VersusWithoutEitherValueIsInconclusiveWithItsReason) {
