@@ -157,6 +157,27 @@ void BM_ShadowMapPassByLight(benchmark::State& state) {
   state.SetLabel(std::string(kNames[state.range(0)]) + "; lavapipe: software raster and BVH, no GPU figure");
 }
 
+// The hybrid's blend (one read of each technique and one write per pixel) beside the two passes it
+// blends, on the 32-cell ground with 1024-texel maps. Arg: the frame's resolution.
+void BM_HybridPass(benchmark::State& state) {
+  Scenario s = benchScenario(32, static_cast<int>(state.range(0)), false);
+  s.renderer.shadowMaps.enabled = true;
+  s.renderer.shadowMaps.rayTracedDistance = {10.0f};
+  s.renderer.shadowMaps.blendWidth = {5.0f};
+  Scene scene = buildScene(s);
+  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
+  double rays = 0.0, maps = 0.0;
+  for (auto _ : state) {
+    FrameResult f = renderer().renderFrame(s, scene, 0);
+    state.SetIterationTime(f.passMs["hybrid"] * 1e-3);
+    rays += f.passMs["shadows"];
+    maps += f.passMs["shadow_maps"];
+  }
+  state.counters["shadows pass ms"] = rays / static_cast<double>(state.iterations());
+  state.counters["shadow_maps pass ms"] = maps / static_cast<double>(state.iterations());
+  state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
+}
+
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU; with `culled`
 // false, those of the minimal raygen, which skips no pixel the pass culls.
 std::vector<reference::OcclusionRay> sameRays(const Scenario& s, const FrameResult& f, bool culled = true) {
@@ -353,6 +374,7 @@ BENCHMARK(BM_ShadowPassMinimal)->Apply(grid)->Iterations(20);
 BENCHMARK(BM_EmbreeOneRay)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_EmbreePacket16)->Apply(grid)->Iterations(10);
 BENCHMARK(BM_ShadowMapPass)->ArgNames({"cells", "res", "map"})->ArgsProduct({{32, 256, 0}, {256}, {512, 2048}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_HybridPass)->ArgName("res")->Arg(256)->Arg(1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowMapPassByLight)->ArgNames({"light", "map"})->ArgsProduct({{0, 1, 2, 3}, {512, 2048}})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByResolution)->ArgName("res")->RangeMultiplier(2)->Range(128, 1024)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_ShadowPassByTriangles)->ArgName("cells")->RangeMultiplier(2)->Range(16, 512)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(10);
