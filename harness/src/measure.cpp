@@ -89,6 +89,16 @@ bool isImageMetric(std::string_view name) {
 
 bool isFlipMetric(std::string_view name) { return isImageMetric(name) && name.starts_with("flip_"); }
 
+// Every per-region image metric of `buffer` (against another renderer buffer, where given: FLIP is
+// then not taken) null with the reason, so a gate on any of them is inconclusive with it.
+void noImageMetrics(MetricMap& out, const std::vector<Region>& regions, BufferName buffer, uint32_t light,
+                    std::optional<BufferName> against, const std::string& why) {
+  for (Region region : regions)
+    for (const MetricInfo& info : metricCatalogue())
+      if (info.kind == MetricKind::Image && info.perRegion && !(against && isFlipMetric(info.name)))
+        out[metricKey(info.name, buffer, region, light, against)] = MetricValue::none(why);
+}
+
 bool sameBytes(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
@@ -178,10 +188,7 @@ void imageMetricsAllRegions(const Scenario& s, const Measurements& m, const Meas
       }
       if (!wrote) {
         if (buffer != BufferName::Visibility) continue;
-        for (Region region : regions.list)
-          for (const MetricInfo& info : metricCatalogue())
-            if (info.kind == MetricKind::Image && info.perRegion)
-              out[metricKey(info.name, buffer, region, light)] = MetricValue::none("the renderer or the reference wrote no visibility for this light");
+        noImageMetrics(out, regions.list, buffer, light, std::nullopt, "the renderer or the reference wrote no visibility for this light");
         continue;
       }
       for (auto& [key, values] : perFrame) {
@@ -203,7 +210,7 @@ std::vector<std::pair<BufferName, BufferName>> againstPairs(const Scenario& s, c
       return;
     pairs.emplace_back(b, a);
   };
-  if (s.renderer.shadowMaps.enabled && s.renderer.shadowMaps.hybrid()) {
+  if (s.renderer.shadowMaps.hybrid()) {
     add(BufferName::Visibility, BufferName::Raytraced);
     add(BufferName::Visibility, BufferName::Shadowmap);
     add(BufferName::Shadowmap, BufferName::Raytraced);
@@ -239,10 +246,7 @@ void againstMetrics(const Scenario& s, const Measurements& m, const MeasureOptio
             perFrame[metricKey(name, buffer, regions.list[r], light, against)].push_back(value);
       }
       if (missing) {
-        for (Region region : regions.list)
-          for (const MetricInfo& info : metricCatalogue())
-            if (info.kind == MetricKind::Image && info.perRegion && !isFlipMetric(info.name))
-              out[metricKey(info.name, buffer, region, light, against)] = MetricValue::none(*missing);
+        noImageMetrics(out, regions.list, buffer, light, against, *missing);
         continue;
       }
       for (auto& [key, values] : perFrame) {

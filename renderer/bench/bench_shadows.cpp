@@ -20,6 +20,9 @@
 
 #include <array>
 #include <chrono>
+#include <initializer_list>
+#include <map>
+#include <string>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -112,21 +115,29 @@ void BM_ShadowPass(benchmark::State& state) {
 // resolution, with the same frame's ray-traced shadow pass beside it as a counter. Lavapipe figures:
 // a software raster against a software BVH, which say nothing about either technique's cost on a GPU;
 // nothing gates their ratio. Args: ground cells (0: Sponza), image resolution, map resolution.
+// Renders `s` once per iteration and times pass `timed` (its GPU time is the iteration's), with each
+// pass of `beside` averaged into a counter "<pass> pass ms"; returns the timed pass's total ms.
+double timeOnePass(benchmark::State& state, const Scenario& s, const std::string& timed, std::initializer_list<const char*> beside) {
+  Scene scene = buildScene(s);
+  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
+  double total = 0.0;
+  std::map<std::string, double> others;
+  for (auto _ : state) {
+    FrameResult f = renderer().renderFrame(s, scene, 0);
+    state.SetIterationTime(f.passMs[timed] * 1e-3);
+    total += f.passMs[timed];
+    for (const char* pass : beside) others[pass] += f.passMs[pass];
+  }
+  for (const auto& [pass, ms] : others) state.counters[pass + " pass ms"] = ms / static_cast<double>(state.iterations());
+  state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
+  return total;
+}
+
 void timeShadowMapPass(benchmark::State& state, Scenario s, uint32_t mapResolution) {
   s.renderer.shadowMaps.enabled = true;
   s.renderer.shadowMaps.resolution = mapResolution;
-  Scene scene = buildScene(s);
-  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
-  double maps = 0.0, rays = 0.0;
-  for (auto _ : state) {
-    FrameResult f = renderer().renderFrame(s, scene, 0);
-    state.SetIterationTime(f.passMs["shadow_maps"] * 1e-3);
-    maps += f.passMs["shadow_maps"];
-    rays += f.passMs["shadows"];
-  }
-  state.counters["shadows pass ms"] = rays / static_cast<double>(state.iterations());
+  const double maps = timeOnePass(state, s, "shadow_maps", {"shadows"});
   state.counters["Mpixels/s"] = maps > 0 ? static_cast<double>(s.width) * s.height * state.iterations() / (maps * 1e-3) * 1e-6 : 0.0;
-  state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
 }
 
 void BM_ShadowMapPass(benchmark::State& state) {
@@ -164,18 +175,7 @@ void BM_HybridPass(benchmark::State& state) {
   s.renderer.shadowMaps.enabled = true;
   s.renderer.shadowMaps.rayTracedDistance = {10.0f};
   s.renderer.shadowMaps.blendWidth = {5.0f};
-  Scene scene = buildScene(s);
-  for (int i = 0; i < 2; ++i) renderer().renderFrame(s, scene, 0);
-  double rays = 0.0, maps = 0.0;
-  for (auto _ : state) {
-    FrameResult f = renderer().renderFrame(s, scene, 0);
-    state.SetIterationTime(f.passMs["hybrid"] * 1e-3);
-    rays += f.passMs["shadows"];
-    maps += f.passMs["shadow_maps"];
-  }
-  state.counters["shadows pass ms"] = rays / static_cast<double>(state.iterations());
-  state.counters["shadow_maps pass ms"] = maps / static_cast<double>(state.iterations());
-  state.SetLabel("lavapipe: software raster and BVH, no GPU figure");
+  timeOnePass(state, s, "hybrid", {"shadows", "shadow_maps"});
 }
 
 // The rays the renderer's phase 1 traced for light 0 of frame `f`, rebuilt on the CPU; with `culled`

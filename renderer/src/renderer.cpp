@@ -283,7 +283,7 @@ void Renderer::Impl::readBack(const Scenario& s, const passes::FrameContext& f, 
       const float* b = readback.view<float>(*hybridBuffer) + i * n;
       lb.raytraced = std::move(lb.visibility);
       lb.visibility.assign(b, b + n);
-    } else if (s.renderer.shadowMaps.enabled && s.renderer.shadowMaps.hybrid()) {
+    } else if (s.renderer.shadowMaps.hybrid()) {
       lb.raytraced = lb.visibility;  // nothing traced: both zero, as the blend of zeros is
     }
     out.lights.push_back(std::move(lb));

@@ -40,7 +40,7 @@ void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& n, const Rend
     r.error(m.child("ray_traced_distance"), "the hybrid with the denoiser is not implemented yet: the blend takes the rays' raw visibility, "
                                             "so the denoised buffer would not be the hybrid's (" +
                                                 switchState(n.child("denoiser"), "enabled", "renderer.denoiser.enabled", true) + ")");
-  if (!s.hybrid() && !s.blendWidth.empty())
+  if (s.rayTracedDistance.empty() && !s.blendWidth.empty())
     refuse(m.child("blend_width"), "has no effect without the hybrid: give renderer.shadow_maps.ray_traced_distance, where the band starts");
   if (s.enabled) return;
   const std::string why = "has no effect with shadow maps off (" + switchState(m, "enabled", "renderer.shadow_maps.enabled", false) + ")";
@@ -51,7 +51,7 @@ void refuseShadowMaps(Reader& r, const Refuse& refuse, const Node& n, const Rend
   if (s.stabilize != def.stabilize) refuse(m.child("stabilize"), why);
   if (s.depthBias != def.depthBias) refuse(m.child("depth_bias"), why);
   if (s.slopeBias != def.slopeBias) refuse(m.child("slope_bias"), why);
-  if (s.hybrid()) refuse(m.child("ray_traced_distance"), why);
+  if (!s.rayTracedDistance.empty()) refuse(m.child("ray_traced_distance"), why);
 }
 
 void refuseAdaptive(const Refuse& refuse, const Node& n, const RendererSettings& rs) {
@@ -138,7 +138,7 @@ std::optional<std::string> untimedBy(const Node& renderer, const RendererSetting
   if (*p == Pass::ShadowMaps && !rs.shadowMaps.enabled)
     return "the shadow_maps pass runs only with shadow maps, and " +
            switchState(renderer.child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
-  if (*p == Pass::Hybrid && !(rs.shadowMaps.enabled && rs.shadowMaps.hybrid()))
+  if (*p == Pass::Hybrid && !rs.shadowMaps.hybrid())
     return std::string("the hybrid pass runs only with the hybrid, renderer.shadow_maps.ray_traced_distance with shadow maps on");
   if (*p == Pass::Denoise && !rs.denoiser.enabled)
     return "the denoise pass runs only with the denoiser, and " +
@@ -214,7 +214,7 @@ std::optional<std::string> unwrittenBuffer(const Node& s, const Scenario& sc, Bu
       return "only the shadow_maps pass writes the shadowmap buffer, and " +
              switchState(s.child("renderer").child("shadow_maps"), "enabled", "renderer.shadow_maps.enabled", false);
     case BufferName::Raytraced:
-      if (sc.renderer.shadowMaps.enabled && sc.renderer.shadowMaps.hybrid()) return std::nullopt;
+      if (sc.renderer.shadowMaps.hybrid()) return std::nullopt;
       return std::string("the raytraced buffer is the rays' own visibility beside the hybrid's, and this scenario has no hybrid "
                          "(renderer.shadow_maps.ray_traced_distance)");
     case BufferName::Final: return "no pass writes the final buffer yet (the image after TAA, which shadowbench does not have)";
@@ -248,11 +248,11 @@ std::optional<Unmeasured> bandNeeded(const Scenario& banded, const std::string& 
   const Scenario& sc = banded;
   const ShadowMapSettings& sm = sc.renderer.shadowMaps;
   const bool blendRegion = region == Region::BeforeBlend || region == Region::Blend || region == Region::AfterBlend;
-  if (blendRegion && !(sm.enabled && sm.hybrid()))
+  if (blendRegion && !sm.hybrid())
     return Unmeasured{"region", "region " + std::string(toString(region)) +
                                     " is bounded by the hybrid's band, and this scenario has no hybrid (renderer.shadow_maps.ray_traced_distance)"};
   if (name != "blend_seam") return std::nullopt;
-  if (!(sm.enabled && sm.hybrid()))
+  if (!sm.hybrid())
     return Unmeasured{"metric", "blend_seam profiles the hybrid's band, and this scenario has no hybrid (renderer.shadow_maps.ray_traced_distance)"};
   if (b != BufferName::Visibility) return Unmeasured{"buffer", "blend_seam is measured on the visibility buffer, the hybrid's"};
   for (size_t l = 0; l < sc.lights.size(); ++l)

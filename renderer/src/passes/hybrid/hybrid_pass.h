@@ -25,8 +25,7 @@ class HybridPass final : public FramePass {
   static const SlotTable& slots();
   // Nothing traced: the frame's visibility is zero, as without the hybrid (renderer.cpp's readBack).
   static bool runs(const FrameContext& frame) {
-    const ShadowMapSettings& sm = frame.scenario.renderer.shadowMaps;
-    return sm.enabled && sm.hybrid() && frame.traced();
+    return frame.scenario.renderer.shadowMaps.hybrid() && frame.traced();
   }
   static std::unique_ptr<FramePass> make(const PassDeps& deps) { return std::make_unique<HybridPass>(deps.device, deps.descriptors); }
 

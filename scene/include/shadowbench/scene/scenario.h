@@ -107,7 +107,8 @@ struct ShadowMapSettings {
   // distance); empty: no hybrid, the rays' V is the frame's visibility everywhere.
   std::vector<float> rayTracedDistance;
   std::vector<float> blendWidth;  // one for every light or one per light; empty: 0, a step
-  bool hybrid() const { return !rayTracedDistance.empty(); }
+  // The hybrid runs: shadow maps on and a distance given (a control may inherit one and turn the maps off).
+  bool hybrid() const { return enabled && !rayTracedDistance.empty(); }
   // Light i's band: [distanceOf(i), distanceOf(i) + blendWidthOf(i)]; meaningful with hybrid() only.
   float distanceOf(size_t light) const { return pick(rayTracedDistance, light); }
   float blendWidthOf(size_t light) const { return pick(blendWidth, light); }
